@@ -1,7 +1,59 @@
-"""Console entry point; subcommands are registered by each concern's package."""
+"""`voiceplan` console script.
+
+Each concern contributes its own subcommands through a `register(subparsers)` function in its
+`cli` module, so this file stays a thin dispatcher and no package imports another's CLI.
+"""
+from __future__ import annotations
+
+import argparse
+import importlib
+import logging
 import sys
 
+# (module, what it adds) — a module that fails to import is reported, not fatal for the others.
+SUBCOMMAND_MODULES: tuple[str, ...] = (
+    "voiceplan.planners.cli",      # plan
+    "voiceplan.sim.cli",           # simulate
+    "voiceplan.asr.noise_cli",     # noise
+    "voiceplan.asr.speech_cli",    # transcribe, speak
+)
 
-def main(argv=None) -> int:
-    print("voiceplan")
-    return 0
+
+class UserError(Exception):
+    """An error caused by the user's input: printed as one line, exit code 2, no traceback."""
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="voiceplan",
+        description="Turn robot voice-command transcripts into executable action plans, and evaluate them.",
+    )
+    parser.add_argument("-v", "--verbose", action="store_true", help="log more detail")
+    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    for name in SUBCOMMAND_MODULES:
+        try:
+            module = importlib.import_module(name)
+        except ModuleNotFoundError as exc:
+            if exc.name and name.startswith(exc.name):
+                continue  # that concern is not installed in this build
+            raise
+        module.register(sub)
+    return parser
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(message)s")
+    if not getattr(args, "func", None):
+        parser.print_help()
+        return 0
+    try:
+        return int(args.func(args) or 0)
+    except (UserError, FileNotFoundError, ValueError) as exc:
+        print(f"voiceplan {args.command}: error: {exc}", file=sys.stderr)
+        return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,3 @@
+name: gcd
+lora: false
+gcd: true

@@ -1,0 +1,3 @@
+name: lora
+lora: true
+gcd: false

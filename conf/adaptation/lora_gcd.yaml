@@ -1,0 +1,3 @@
+name: lora_gcd
+lora: true
+gcd: true

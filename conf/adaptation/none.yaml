@@ -1,0 +1,3 @@
+name: none
+lora: false
+gcd: false

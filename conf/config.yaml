@@ -1,0 +1,24 @@
+# voiceplan's Hydra root config. DVC composes it into params.yaml (`dvc exp run`, or `make params`);
+# stages read params.yaml when DVC runs them and this folder when you run them directly.
+defaults:
+  - profile: quick          # smoke (tests) | quick (CPU default, `make repro`) | paper (Table I sizes, full budget)
+  - env@arenas.seen: gpsr2018        # training arena
+  - env@arenas.unseen: robocup2024   # generalisation arena
+  - data: default
+  - noise: default
+  - model: smollm2
+  - adaptation: lora_gcd
+  - train: default
+  - eval: default
+  - _self_
+
+seed: 0
+
+paths:
+  data: data
+  reports: reports
+
+tracking:
+  # null: a sqlite store at the repository root (absolute, so queued DVC experiments log there too)
+  uri: null
+  experiment_prefix: voiceplan

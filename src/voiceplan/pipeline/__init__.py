@@ -1,0 +1,1 @@
+"""Pipeline plumbing shared by every stage: project paths, params composition, the stage runner."""

@@ -1,0 +1,44 @@
+"""Stage `generate_commands`: every generated split, checked executable in the simulator."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+from voiceplan.arenas.model import load_arena
+from voiceplan.commands.generate import generate_split
+from voiceplan.datasets.example import Example
+from voiceplan.io import write_json, write_jsonl
+from voiceplan.tracking import tracked_run
+
+
+def executable_check(example: Example) -> str | None:
+    """Drop reason when the ground-truth plan does not reach SR = 1 in the simulator, else None."""
+    from voiceplan.sim import score
+
+    result = score(example.plan, example)
+    return None if result.sr == 1 else f"ground truth fails in simulator ({result.reason})"
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    spec = cfg.data.commands
+    out_dir = Path(spec.out_dir)
+    reports: dict[str, Any] = {}
+    params = {"seed": cfg.seed, "data.commands": OmegaConf.to_container(spec, resolve=True),
+              "arenas": {k: v.name for k, v in cfg.arenas.items()}}
+    with tracked_run("generate_commands", params, cfg) as run_log:
+        for split, split_spec in spec.splits.items():
+            arena = load_arena(cfg.arenas[split_spec.arena])
+            examples, report = generate_split(split_spec.family, arena, int(split_spec.n), int(cfg.seed),
+                                              split, float(spec.map_omit_share), check=executable_check)
+            path = out_dir / f"{split}.jsonl"
+            write_jsonl(path, (e.to_record() for e in examples))
+            reports[split] = report
+            run_log.metric(f"{split}.kept", report["kept"])
+            run_log.metric(f"{split}.dropped", sum(report["dropped"].values()))
+            run_log.artifact(path)
+        report_path = Path(cfg.paths.reports) / "datasets" / "commands.json"
+        write_json(report_path, reports)
+        run_log.artifact(report_path)
+    return reports

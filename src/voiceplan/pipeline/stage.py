@@ -1,0 +1,50 @@
+"""The stage runner: one thin Hydra app per stage, run by DVC against params.yaml or by hand against conf/.
+
+`python stages/X.py --from-params` (what dvc.yaml runs) reads params.yaml, which DVC composed from conf/;
+`python stages/X.py profile=smoke` composes conf/ directly, and `-m` sweeps (Hydra multirun). Either way
+no Hydra output folder is written into the work tree for single runs.
+"""
+from __future__ import annotations
+
+import logging
+import sys
+from collections.abc import Callable
+from typing import Any
+
+from omegaconf import DictConfig
+
+from voiceplan.pipeline.paths import project_root
+
+log = logging.getLogger("voiceplan")
+
+QUIET = ["hydra.output_subdir=null", "hydra/job_logging=stdout", "hydra/hydra_logging=disabled"]
+
+
+class StageError(Exception):
+    """A failure the user can fix (missing data, bad config): reported in one line, exit code 1."""
+
+
+def run_stage(fn: Callable[[DictConfig], Any]) -> None:
+    import hydra
+
+    argv = sys.argv[1:]
+    root = project_root()
+    if "--from-params" in argv:
+        argv.remove("--from-params")
+        config_path, config_name = str(root), "params"
+    else:
+        config_path, config_name = str(root / "conf"), "config"
+    multirun = "-m" in argv or "--multirun" in argv
+    extra = QUIET + ([] if multirun else ["hydra.run.dir=."])
+    if multirun:
+        extra.append("hydra.sweep.dir=multirun/${now:%Y-%m-%d_%H-%M-%S}")
+    sys.argv = [sys.argv[0], *argv, *extra]
+
+    def _main(cfg: DictConfig) -> Any:
+        try:
+            return fn(cfg)
+        except StageError as exc:
+            print(f"error: {exc}", file=sys.stderr)
+            sys.exit(1)
+
+    hydra.main(version_base=None, config_path=config_path, config_name=config_name)(_main)()

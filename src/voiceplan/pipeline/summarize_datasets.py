@@ -1,0 +1,32 @@
+"""Stage `summarize_datasets`: one metrics file and one figure for every dataset split (Table I)."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig
+
+from voiceplan.io import read_json, write_json
+from voiceplan.reporting.figures import bar_chart
+from voiceplan.tracking import tracked_run
+
+# Table I's row order.
+SPLITS = ("gpsr_train", "egpsr_train", "gpsr2024_seen", "gpsr2024_unseen",
+          "alfred_train", "alfred_valid_seen", "alfred_valid_unseen")
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    reports = Path(cfg.paths.reports)
+    commands = read_json(reports / "datasets" / "commands.json")
+    alfred = read_json(reports / "datasets" / "alfred.json")
+    counts = {**{s: r["kept"] for s, r in commands.items()}, **{s: r["kept"] for s, r in alfred.items()}}
+    counts = {s: counts[s] for s in SPLITS if s in counts}
+    with tracked_run("summarize_datasets", {"profile": cfg.profile.name}, cfg) as run_log:
+        write_json(reports / "metrics" / "datasets.json", counts)
+        write_json(reports / "plots" / "datasets.json",
+                   [{"split": s, "examples": n} for s, n in counts.items()])
+        figure = bar_chart(counts, reports / "figures" / "datasets.png",
+                           title=f"Examples per split (profile {cfg.profile.name})", xlabel="examples")
+        run_log.metrics_from(counts, "examples.")
+        run_log.artifact(figure)
+    return counts

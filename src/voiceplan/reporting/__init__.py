@@ -1,0 +1,1 @@
+"""Figures and tables for reports/ (what people look at)."""

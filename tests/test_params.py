@@ -1,0 +1,35 @@
+"""params.yaml is what DVC would compose from conf/: a stale copy would silently change experiments."""
+from hydra import compose, initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+import pytest
+
+from voiceplan.pipeline.params import compose_params
+
+
+def test_committed_params_match_conf(root):
+    committed = (root / "params.yaml").read_text(encoding="utf-8")
+    assert compose_params() == committed, "params.yaml is stale: run `make params` and commit it"
+
+
+@pytest.mark.parametrize("profile", ["smoke", "quick", "paper"])
+def test_every_profile_composes(root, profile):
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(str(root / "conf"), version_base=None):
+        cfg = compose("config", overrides=[f"profile={profile}"])
+    assert cfg.profile.name == profile
+    assert cfg.data.commands.splits.gpsr_train.n == cfg.profile.sizes.gpsr_train
+    assert cfg.arenas.seen.name == "gpsr2018" and cfg.arenas.unseen.name == "robocup2024"
+    GlobalHydra.instance().clear()
+
+
+def test_dvc_stage_params_exist_in_params(root):
+    import yaml
+
+    params = yaml.safe_load((root / "params.yaml").read_text())
+    stages = yaml.safe_load((root / "dvc.yaml").read_text())["stages"]
+    for name, stage in stages.items():
+        for key in stage.get("params", []):
+            node = params
+            for part in key.split("."):
+                assert part in node, f"stage {name} tracks missing param {key}"
+                node = node[part]
