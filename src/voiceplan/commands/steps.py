@@ -30,10 +30,15 @@ def go(destination: str) -> list[Action]:
 
 def fetch(vars_: Vars, location: str, obj: str, info: str | None = None) -> tuple[list[Action], str]:
     """Go to `location`, find `obj` there and pick it up; returns the steps and the object variable."""
+    steps, var = find_object(vars_, location, obj, info)
+    return steps + [a("pick", object=var)], var
+
+
+def find_object(vars_: Vars, where: str, obj: str, info: str | None = None) -> tuple[list[Action], str]:
+    """Go to a room or location and find `obj` there (a superlative `info` picks the extreme match)."""
     var = vars_.new("obj")
-    return [a("move_to", destination=location),
-            a("find_object", object=obj, object_info=info, output=var),
-            a("pick", object=var)], var
+    return [a("move_to", destination=where),
+            a("find_object", object=obj, object_info=info, output=var)], var
 
 
 def deliver_to_operator(var: str) -> list[Action]:
@@ -49,3 +54,29 @@ def find_person(vars_: Vars, where: str, person: str = "person", info: str | Non
 
 def tell_operator(text: str) -> list[Action]:
     return [a("move_to", destination=OPERATOR), a("say", text=text, person=OPERATOR)]
+
+
+def mention(var: str) -> str:
+    """The `text` that tells a bound variable's value (docs/actions.md: `{var}` references)."""
+    return "{" + var + "}"
+
+
+def say_to(person: str, text: str) -> list[Action]:
+    """Say `text` to a found person (a variable) or `operator` (the robot must already be with them)."""
+    return [a("say", text=text, person=person)]
+
+
+def count_at(vars_: Vars, where: str, obj: str | None = None, person: str | None = None,
+             info: str | None = None) -> tuple[list[Action], str]:
+    """Go to a room or location and count the objects (`obj`) or people (`person`) matching there."""
+    if (obj is None) == (person is None):
+        raise ValueError("count_at counts either objects or people")
+    var = vars_.new("count")
+    what = {"object": obj, "object_info": info} if obj is not None else {"person": person, "person_info": info}
+    return [a("move_to", destination=where), a("count", **what, output=var)], var
+
+
+def describe_person(vars_: Vars, person_var: str, attribute: str) -> tuple[list[Action], str]:
+    """Describe one attribute (`name`, `pose`, `gesture`, ...) of a found person into `infoN`."""
+    var = vars_.new("info")
+    return [a("describe", person=person_var, person_info=attribute, output=var)], var

@@ -20,6 +20,11 @@ verbs:
   serve: [serve]
   offer: [offer]
   pour: [pour]
+  # older GPSR / EGPSR (commands/legacy_common.py): "... and come back to me", "store the cup in the cupboard"
+  come_back: [come back, go back, return]
+  store: [store, put away]
+  introduce: [introduce]
+  retrieve: [retrieve]
 poses: [sitting, standing, lying]
 gestures: [waving, raising their left arm, raising their right arm, pointing to the left, pointing to the right]
 colors: [blue, yellow, black, white, red, orange, gray]
@@ -46,3 +51,19 @@ tell_topics:
   - your team's affiliation
   - the day of the week
   - the day of the month
+# "bring me the cola from the desk": the verb with its indirect object, for bring-me commands.
+bring_me: [bring me, give me]
+# "answer the question of ...", "answer their quiz": nouns for what answer_question answers.
+question_nouns: [question, quiz]
+# Words that join a command's parts ("find the cola in the kitchen then take it").
+joiners: [then, and]
+# Older GPSR / EGPSR (commands/legacy_common.py): what the robot says in dialogue steps. `greeting` is the
+# `say` text of every greeting; `introduce` is formatted with the introduced person's name.
+dialogue:
+  greeting: hello
+  offer: "would you like {thing}"       # "offer a coke to ..." says "would you like a coke"
+  offer_things: [a drink, something to eat, something to drink]
+  introduce: "this is {name}"
+  introduce_yourself: something about yourself   # "introduce yourself": the tell topic
+# Objects a drink can be poured into (EGPSR pour commands use those present in the arena).
+pour_containers: [cup, bowl, mug, glass]
