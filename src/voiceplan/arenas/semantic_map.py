@@ -3,9 +3,12 @@ from __future__ import annotations
 
 import math
 import random
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from voiceplan.world.state import WorldState
+
+if TYPE_CHECKING:
+    from voiceplan.arenas.model import Arena
 
 
 def _distance(a: tuple[float, float], b: tuple[float, float]) -> float:
@@ -40,3 +43,17 @@ def semantic_map(world: WorldState, omit_share: float = 0.0, rng: random.Random 
             entry["contains_locations"] = generic
         rooms.append(entry)
     return {"rooms": rooms}
+
+
+def arena_semantic_map(arena: "Arena") -> dict[str, Any]:
+    """The map a robot has before exploring: every object on its category's default location.
+
+    Used when a plan is requested for an arena without a particular world state (`voiceplan plan --env`).
+    """
+    from voiceplan.commands.builder import WorldBuilder
+
+    builder = WorldBuilder(arena, random.Random(0))
+    for obj in arena.objects:
+        if arena.category(obj.category).default_location:
+            builder.add_object(obj.name)
+    return semantic_map(builder.build())

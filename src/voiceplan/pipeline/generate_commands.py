@@ -8,17 +8,10 @@ from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.commands.generate import generate_split
-from voiceplan.datasets.example import Example
+from voiceplan.commands.legacy_common import nearest_in_map_check
 from voiceplan.io import write_json, write_jsonl
+from voiceplan.pipeline.checks import executable_check
 from voiceplan.tracking import tracked_run
-
-
-def executable_check(example: Example) -> str | None:
-    """Drop reason when the ground-truth plan does not reach SR = 1 in the simulator, else None."""
-    from voiceplan.sim import score
-
-    result = score(example.plan, example)
-    return None if result.sr == 1 else f"ground truth fails in simulator ({result.reason})"
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
@@ -30,8 +23,10 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     with tracked_run("generate_commands", params, cfg) as run_log:
         for split, split_spec in spec.splits.items():
             arena = load_arena(cfg.arenas[split_spec.arena])
+            map_check = nearest_in_map_check(arena)
             examples, report = generate_split(split_spec.family, arena, int(split_spec.n), int(cfg.seed),
-                                              split, float(spec.map_omit_share), check=executable_check)
+                                              split, float(spec.map_omit_share),
+                                              check=lambda e: map_check(e) or executable_check(e))
             path = out_dir / f"{split}.jsonl"
             write_jsonl(path, (e.to_record() for e in examples))
             reports[split] = report

@@ -1,0 +1,21 @@
+"""Where each split's dataset file lives, and loading it."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from omegaconf import DictConfig
+
+from voiceplan.datasets.example import Example
+from voiceplan.io import read_jsonl
+
+
+def dataset_path(cfg: DictConfig, split: str) -> Path:
+    if split in cfg.data.commands.splits:
+        return Path(cfg.data.commands.out_dir) / f"{split}.jsonl"
+    if split.startswith("alfred_"):
+        return Path(cfg.data.alfred.out_dir) / f"{split}.jsonl"
+    raise ValueError(f"unknown split {split!r}")
+
+
+def load_examples(path: str | Path) -> list[Example]:
+    return [Example.model_validate(rec) for rec in read_jsonl(path)]

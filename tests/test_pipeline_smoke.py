@@ -1,0 +1,82 @@
+"""`dvc repro` of the whole pipeline on the smoke profile, in a throwaway copy of the checkout.
+
+This is the same code path as `make repro` (profile quick), only smaller; it also checks that the
+stages are deterministic (a forced rerun reproduces the same output hashes) and leave no Hydra
+output folders behind.
+"""
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("repro")]
+
+
+def _copy_checkout(root: Path, dest: Path) -> None:
+    listed = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard", "-z"],
+                            cwd=root, capture_output=True, text=True, check=True).stdout
+    for rel in filter(None, listed.split("\0")):
+        src = root / rel
+        if src.is_file():
+            (dest / rel).parent.mkdir(parents=True, exist_ok=True)
+            shutil.copy2(src, dest / rel)
+    subprocess.run(["git", "init", "-q"], cwd=dest, check=True)
+
+
+def _run(args: list[str], cwd: Path, env: dict[str, str]) -> str:
+    out = subprocess.run(args, cwd=cwd, env=env, capture_output=True, text=True)
+    assert out.returncode == 0, f"{' '.join(args)} failed:\n{out.stdout[-3000:]}\n{out.stderr[-3000:]}"
+    return out.stdout
+
+
+@pytest.fixture(scope="module")
+def smoke_repo(tmp_path_factory, root):
+    if not os.environ.get("ALFRED_ROOT"):
+        pytest.skip("ALFRED_ROOT not set: the convert_alfred stage needs the json_2.1.0 tree")
+    repo = tmp_path_factory.mktemp("smoke") / "repo"
+    repo.mkdir()
+    _copy_checkout(root, repo)
+    env = dict(os.environ)
+    env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env['PATH']}"
+    env["MLFLOW_TRACKING_URI"] = f"sqlite:///{repo / 'mlflow.db'}"
+    env.pop("DVC_ROOT", None)
+    _run([sys.executable, "-m", "voiceplan.pipeline.params", "profile=smoke"], repo, env)
+    _run(["dvc", "repro"], repo, env)
+    return repo, env
+
+
+def test_smoke_repro_produces_every_split(smoke_repo):
+    repo, _ = smoke_repo
+    counts = yaml.safe_load((repo / "reports/metrics/datasets.json").read_text())
+    sizes = yaml.safe_load((repo / "conf/profile/smoke.yaml").read_text())["sizes"]
+    for split in ("gpsr_train", "egpsr_train", "gpsr2024_seen", "gpsr2024_unseen"):
+        assert counts[split] == sizes[split]
+    for split in ("alfred_train", "alfred_valid_seen", "alfred_valid_unseen"):
+        assert 0 < counts[split] <= sizes["alfred_max_per_split"]
+    assert (repo / "reports/figures/datasets.png").stat().st_size > 0
+    assert not (repo / "outputs").exists() and not (repo / ".hydra").exists()
+
+
+def test_smoke_repro_is_deterministic(smoke_repo):
+    repo, env = smoke_repo
+    before = yaml.safe_load((repo / "dvc.lock").read_text())
+    _run(["dvc", "repro", "--force"], repo, env)
+    after = yaml.safe_load((repo / "dvc.lock").read_text())
+    for name, stage in before["stages"].items():
+        assert stage.get("outs") == after["stages"][name].get("outs"), f"stage {name} is not deterministic"
+
+
+def test_smoke_runs_are_tracked(smoke_repo):
+    import mlflow
+
+    repo, env = smoke_repo
+    client = mlflow.MlflowClient(tracking_uri=env["MLFLOW_TRACKING_URI"])
+    exp = client.get_experiment_by_name("voiceplan/generate_commands")
+    runs = client.search_runs([exp.experiment_id])
+    assert runs and runs[0].data.tags["dvc_experiment"] == "workspace"
+    assert "git_revision" in runs[0].data.tags
+    assert runs[0].data.metrics["gpsr_train.kept"] > 0
