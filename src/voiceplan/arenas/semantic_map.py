@@ -37,7 +37,11 @@ def semantic_map(world: WorldState, omit_share: float = 0.0, rng: random.Random 
                 surfaces.append({"name": loc.name, "distance": dist,
                                  "contains_objects": [o.name for o in known if o.location == loc.name]})
             else:
-                generic.append({"name": loc.name, "distance": dist})
+                entry_loc: dict[str, Any] = {"name": loc.name, "distance": dist}
+                here = [o.name for o in known if o.location == loc.name]
+                if here:  # e.g. ALFRED's desk lamp: an object the robot walks up to
+                    entry_loc["contains_objects"] = here
+                generic.append(entry_loc)
         entry: dict[str, Any] = {"name": room, "contains_surfaces": surfaces}
         if generic:
             entry["contains_locations"] = generic
