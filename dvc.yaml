@@ -1,5 +1,19 @@
 # The whole data flow. Each stage is a thin Hydra app (stages/) calling one library function;
 # params come from params.yaml, composed from conf/ (`dvc exp run` or `make params`).
+# Plots are declared once here (the files are stage outputs below); `dvc plots show` renders them.
+plots:
+  - datasets:
+      template: bar_horizontal
+      x: examples
+      y:
+        reports/plots/datasets.json: split
+  - baseline_wer:
+      x: wer
+      y:
+        reports/plots/baseline_wer.json: [sr, ec, empty, sr_or_empty]
+  - reports/figures/datasets.png
+  - reports/figures/baseline_wer.png
+
 stages:
   generate_commands:
     cmd: python stages/generate_commands.py --from-params
@@ -47,11 +61,68 @@ stages:
     metrics:
       - reports/metrics/datasets.json:
           cache: false
-    plots:
+    outs:
       - reports/plots/datasets.json:
           cache: false
-          template: bar_horizontal
-          x: examples
-          y: split
       - reports/figures/datasets.png:
+          cache: false
+
+  check_ground_truth:
+    cmd: python stages/check_ground_truth.py --from-params
+    deps:
+      - stages/check_ground_truth.py
+      - src/voiceplan/pipeline/check_ground_truth.py
+      - src/voiceplan/sim
+      - data/commands
+      - data/alfred
+    params:
+      - eval.splits
+    metrics:
+      - reports/metrics/ground_truth.json:
+          cache: false
+
+  inject_noise:
+    cmd: python stages/inject_noise.py --from-params
+    deps:
+      - stages/inject_noise.py
+      - src/voiceplan/pipeline/inject_noise.py
+      - src/voiceplan/asr/noise.py
+      - src/voiceplan/asr/phonetic.py
+      - data/commands
+      - data/alfred
+    params:
+      - seed
+      - noise
+    outs:
+      - data/noisy
+    metrics:
+      - reports/metrics/noise.json:
+          cache: false
+
+  evaluate_baseline:
+    cmd: python stages/evaluate_baseline.py --from-params
+    deps:
+      - stages/evaluate_baseline.py
+      - src/voiceplan/pipeline/evaluate_baseline.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/planners
+      - src/voiceplan/sim
+      - data/commands
+      - data/alfred
+      - data/noisy
+    params:
+      - eval.splits
+      - noise.wer_levels
+      - noise.eval_splits
+    metrics:
+      - reports/metrics/baseline.json:
+          cache: false
+      - reports/metrics/baseline_wer.json:
+          cache: false
+    outs:
+      - reports/tables/baseline_by_task_type.json:
+          cache: false
+      - reports/plots/baseline_wer.json:
+          cache: false
+      - reports/figures/baseline_wer.png:
           cache: false

@@ -19,3 +19,17 @@ def dataset_path(cfg: DictConfig, split: str) -> Path:
 
 def load_examples(path: str | Path) -> list[Example]:
     return [Example.model_validate(rec) for rec in read_jsonl(path)]
+
+
+def noisy_path(cfg: DictConfig, split: str, wer: float) -> Path:
+    """The eval copy of `split` at word error rate `wer` (inject_noise's output)."""
+    return Path(cfg.noise.out_dir) / split / f"wer_{wer:.1f}.jsonl"
+
+
+def split_arena(cfg: DictConfig, split: str):
+    """The arena a generated split was made in (None for ALFRED: each scene is its own world)."""
+    from voiceplan.arenas.model import load_arena
+
+    if split in cfg.data.commands.splits:
+        return load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
+    return None

@@ -1,0 +1,80 @@
+"""`make bench`: speed benchmarks, each written to reports/bench/<name>.json with the machine it ran on.
+
+Speed targets live here, not in unit tests: numbers depend on the machine and its load.
+"""
+from __future__ import annotations
+
+import argparse
+import os
+import platform
+import time
+from collections.abc import Callable
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+from voiceplan.io import write_json
+
+
+def machine() -> dict[str, Any]:
+    return {"date": datetime.now(timezone.utc).strftime("%Y-%m-%d"), "platform": platform.platform(),
+            "python": platform.python_version(), "cpus": os.cpu_count(),
+            "load_average": [round(x, 2) for x in os.getloadavg()]}
+
+
+def _dataset_examples(data_dir: Path) -> list:
+    """Every ground-truth example the pipeline produced (the realistic simulator workload)."""
+    from voiceplan.pipeline.datasets import load_examples
+
+    files = sorted((data_dir / "commands").glob("*.jsonl")) + sorted((data_dir / "alfred").glob("*.jsonl"))
+    return [e for f in files for e in load_examples(f)]
+
+
+def bench_simulator_on_datasets(data_dir: Path) -> dict[str, Any]:
+    from voiceplan.sim.bench import bench_simulator
+
+    examples = _dataset_examples(data_dir)
+    if not examples:
+        return {"skipped": f"no datasets under {data_dir}: run `make repro` first", **bench_simulator(7000)}
+    return {"source": str(data_dir), **bench_simulator(len(examples), examples)}
+
+
+def bench_noise_levels() -> dict[str, Any]:
+    from voiceplan.asr.bench_noise import bench_noise
+
+    return bench_noise(3000)
+
+
+def bench_speech() -> dict[str, Any]:
+    from voiceplan.asr.bench_speech import bench_asr
+
+    return bench_asr(20)
+
+
+BENCHMARKS: dict[str, Callable[..., dict[str, Any]]] = {
+    "simulator": lambda args: bench_simulator_on_datasets(Path(args.data)),
+    "noise": lambda args: bench_noise_levels(),
+    "asr": lambda args: bench_speech(),
+}
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m voiceplan.bench", description=__doc__)
+    parser.add_argument("names", nargs="*", help=f"which of {', '.join(BENCHMARKS)} (default: all)")
+    parser.add_argument("--data", default="data", help="datasets to benchmark the simulator on")
+    parser.add_argument("--out", default="reports/bench", help="where the JSON results go")
+    args = parser.parse_args(argv)
+    unknown = set(args.names) - set(BENCHMARKS)
+    if unknown:
+        parser.error(f"unknown benchmark(s): {', '.join(sorted(unknown))}")
+    for name in args.names or list(BENCHMARKS):
+        start = time.perf_counter()
+        result = BENCHMARKS[name](args)
+        result = {"benchmark": name, "machine": machine(), "wall_s": round(time.perf_counter() - start, 2), **result}
+        write_json(Path(args.out) / f"{name}.json", result)
+        print(f"{name}: written to {args.out}/{name}.json in {result['wall_s']} s")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())

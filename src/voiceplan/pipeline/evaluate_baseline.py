@@ -1,0 +1,54 @@
+"""Stage `evaluate_baseline`: the rule-based planner on every split, and on every simulated WER level."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig
+
+from voiceplan.evaluation import evaluate_planner
+from voiceplan.io import write_json
+from voiceplan.pipeline.datasets import dataset_path, load_examples, noisy_path, split_arena
+from voiceplan.planners import get_planner
+from voiceplan.reporting.curves import wer_curves
+from voiceplan.tracking import tracked_run
+
+REPORTED = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
+
+
+def _summary(metrics: dict[str, Any]) -> dict[str, Any]:
+    overall = metrics["overall"]
+    return {k: overall[k] for k in REPORTED if k in overall}
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    reports = Path(cfg.paths.reports)
+    clean: dict[str, Any] = {}
+    sweep: dict[str, Any] = {}
+    rows: list[dict[str, Any]] = []
+    params = {"planner": "rule", "eval.splits": list(cfg.eval.splits), "noise.wer_levels": list(cfg.noise.wer_levels),
+              "noise.eval_splits": list(cfg.noise.eval_splits)}
+    with tracked_run("evaluate_baseline", params, cfg) as run_log:
+        for split in cfg.eval.splits:
+            planner = get_planner("rule", split_arena(cfg, split))
+            _, metrics = evaluate_planner(planner, load_examples(dataset_path(cfg, split)), desc=f"rule {split}")
+            clean[split] = {**_summary(metrics), "by_task_type": metrics.get("by_task_type", {})}
+        for split in cfg.noise.eval_splits:
+            planner = get_planner("rule", split_arena(cfg, split))
+            sweep[split] = {}
+            for level in cfg.noise.wer_levels:
+                examples = load_examples(noisy_path(cfg, split, float(level)))
+                _, metrics = evaluate_planner(planner, examples, desc=f"rule {split} WER {float(level):.1f}")
+                sweep[split][f"{float(level):.1f}"] = _summary(metrics)
+                rows.append({"split": split, "wer": float(level), **_summary(metrics)})
+        write_json(reports / "metrics" / "baseline.json", {s: {k: v for k, v in m.items() if k != "by_task_type"}
+                                                           for s, m in clean.items()})
+        write_json(reports / "metrics" / "baseline_wer.json", sweep)
+        write_json(reports / "plots" / "baseline_wer.json", rows)
+        write_json(reports / "tables" / "baseline_by_task_type.json", {s: m["by_task_type"] for s, m in clean.items()})
+        figure = wer_curves(rows, reports / "figures" / "baseline_wer.png",
+                            title="Rule-based baseline under simulated ASR errors")
+        run_log.metrics_from({s: {k: v for k, v in m.items() if k != "by_task_type"} for s, m in clean.items()})
+        run_log.metrics_from(sweep, "wer.")
+        run_log.artifact(figure)
+    return {"clean": clean, "sweep": sweep}
