@@ -1,0 +1,101 @@
+"""Score a planner's output file against a dataset file (what `voiceplan simulate` runs).
+
+Plans file: one JSON object per line, `{"id": ..., "actions": [...], "reason": "..."}`, or
+`{"id": ..., "error": "..."}` when the planner could not handle that input. Examples file: one
+`voiceplan.datasets.Example` per line. Every example is scored; an id with no plan line counts as invalid
+("no plan"), so a planner that skips hard inputs cannot look better than one that answers them.
+"""
+from __future__ import annotations
+
+import json
+import os
+from typing import Any
+
+from pydantic import ValidationError
+from tqdm import tqdm
+
+from voiceplan.datasets.example import Example
+from voiceplan.io import write_json, write_jsonl
+from voiceplan.sim.executor import Executor, default_executor
+from voiceplan.sim.metrics import Score, aggregate, score
+
+
+def read_examples(path: str | os.PathLike[str]) -> list[Example]:
+    """Examples from JSONL; a broken line is a clear error naming the file and line."""
+    examples: list[Example] = []
+    seen: set[str] = set()
+    with open(path, encoding="utf-8") as fh:
+        for lineno, line in enumerate(fh, 1):
+            if not line.strip():
+                continue
+            try:
+                ex = Example.model_validate_json(line)
+            except ValidationError as exc:
+                err = exc.errors()[0]
+                where = ".".join(str(p) for p in err["loc"])
+                raise ValueError(f"{path}:{lineno}: not an example record: {where}: {err['msg']}") from None
+            if ex.id in seen:
+                raise ValueError(f"{path}:{lineno}: duplicate example id {ex.id!r}")
+            seen.add(ex.id)
+            examples.append(ex)
+    return examples
+
+
+def read_plans(path: str | os.PathLike[str]) -> tuple[dict[str, dict[str, Any]], dict[str, int]]:
+    """Plan entries by id (first one wins) and counts of lines that could not be used."""
+    plans: dict[str, dict[str, Any]] = {}
+    counts = {"unreadable_plan_lines": 0, "duplicate_plan_ids": 0}
+    with open(path, encoding="utf-8") as fh:
+        for line in fh:
+            if not line.strip():
+                continue
+            try:
+                entry = json.loads(line)
+            except json.JSONDecodeError:
+                counts["unreadable_plan_lines"] += 1
+                continue
+            if not isinstance(entry, dict) or not isinstance(entry.get("id"), str):
+                counts["unreadable_plan_lines"] += 1
+                continue
+            if entry["id"] in plans:
+                counts["duplicate_plan_ids"] += 1
+                continue
+            plans[entry["id"]] = entry
+    return plans, counts
+
+
+def score_entry(entry: dict[str, Any] | None, example: Example, executor: Executor) -> Score:
+    """Score one plans-file entry: an `error` entry or a missing one is invalid, never an exception."""
+    if entry is None:
+        return score(None, example, executor, error="no plan")
+    if "error" in entry:
+        return score(None, example, executor, error=f"planner error: {entry['error']}")
+    if "actions" not in entry:
+        return score(None, example, executor, error="violates the plan schema: no 'actions' field")
+    actions = entry["actions"]
+    plan_like: Any = actions if isinstance(actions, str) else {"actions": actions}
+    return score(plan_like, example, executor)
+
+
+def simulate_files(plans_jsonl: str | os.PathLike[str], examples_jsonl: str | os.PathLike[str],
+                   out_json: str | os.PathLike[str] | None = None,
+                   scores_jsonl: str | os.PathLike[str] | None = None,
+                   executor: Executor | None = None, progress: bool = True) -> dict[str, Any]:
+    """Score every example against its plan; returns (and optionally writes) the aggregated metrics.
+
+    `scores_jsonl` additionally writes one line of per-example metrics and failure reasons.
+    """
+    ex = executor or default_executor()
+    examples = read_examples(examples_jsonl)
+    plans, counts = read_plans(plans_jsonl)
+    ids = {e.id for e in examples}
+    scores = [score_entry(plans.get(e.id), e, ex)
+              for e in tqdm(examples, desc="simulate", unit="plan", disable=not progress)]
+    result = aggregate(scores, examples)
+    result["inputs"] = {"n_examples": len(examples), "n_plans": len(plans),
+                        "unmatched_plans": sum(1 for pid in plans if pid not in ids), **counts}
+    if out_json is not None:
+        write_json(out_json, result)
+    if scores_jsonl is not None:
+        write_jsonl(scores_jsonl, (s.to_dict() for s in scores))
+    return result
