@@ -110,12 +110,16 @@ stages:
       - data/commands
       - data/alfred
       - data/noisy
+      - data/spoken
     params:
       - eval.splits
       - noise.wer_levels
       - noise.eval_splits
+      - noise.spoken.splits
     metrics:
       - reports/metrics/baseline.json:
+          cache: false
+      - reports/metrics/baseline_spoken.json:
           cache: false
       - reports/metrics/baseline_wer.json:
           cache: false
@@ -125,4 +129,25 @@ stages:
       - reports/plots/baseline_wer.json:
           cache: false
       - reports/figures/baseline_wer.png:
+          cache: false
+
+  spoken:
+    cmd: python stages/spoken.py --from-params
+    deps:
+      - stages/spoken.py
+      - src/voiceplan/pipeline/spoken.py
+      - src/voiceplan/asr/speech.py
+      - src/voiceplan/asr/recognize.py
+      - src/voiceplan/asr/diverse_beam.py
+      - src/voiceplan/asr/models.py
+      - src/voiceplan/asr/spoken.py
+      - data/commands
+    params:
+      - seed
+      - noise.n_hypotheses
+      - noise.spoken
+    outs:
+      - data/spoken
+    metrics:
+      - reports/metrics/asr.json:
           cache: false

@@ -1,7 +1,6 @@
 # voiceplan's Hydra root config. DVC composes it into params.yaml (`dvc exp run`, or `make params`);
 # stages read params.yaml when DVC runs them and this folder when you run them directly.
 defaults:
-  - profile: quick          # smoke (tests) | quick (CPU default, `make repro`) | paper (Table I sizes, full budget)
   - env@arenas.seen: gpsr2018        # training arena
   - env@arenas.unseen: robocup2024   # generalisation arena
   - data: default
@@ -11,6 +10,9 @@ defaults:
   - train: default
   - eval: default
   - _self_
+  # last, so a profile may also set other groups' knobs: smoke (tests) | quick (CPU default, `make repro`)
+  # | paper (Table I sizes, full budget)
+  - profile: quick
 
 seed: 0
 

@@ -197,9 +197,6 @@ def test_ground_truth_succeeds_in_the_simulator(valid):
     assert not failures, failures.most_common(5)
 
 
-@pytest.mark.xfail(strict=True, reason="voiceplan.sim does not yet give movable receptacles (object id == placement "
-                                       "location name) their semantics: move_to goes where the receptacle lies, "
-                                       "place into it needs it at the robot's location")
 def test_movable_receptacle_ground_truth_succeeds_in_the_simulator(valid):
     failures = _simulator_failures(valid, movable=True)
     assert not failures, failures.most_common(5)

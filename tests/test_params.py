@@ -17,7 +17,7 @@ def test_every_profile_composes(root, profile):
     with initialize_config_dir(str(root / "conf"), version_base=None):
         cfg = compose("config", overrides=[f"profile={profile}"])
     assert cfg.profile.name == profile
-    assert cfg.data.commands.splits.gpsr_train.n == cfg.profile.sizes.gpsr_train
+    assert cfg.data.commands.splits.gpsr_train.size == cfg.profile.sizes.gpsr_train
     assert cfg.arenas.seen.name == "gpsr2018" and cfg.arenas.unseen.name == "robocup2024"
     GlobalHydra.instance().clear()
 

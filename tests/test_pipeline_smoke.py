@@ -52,7 +52,7 @@ def smoke_repo(tmp_path_factory, root):
 def test_smoke_repro_produces_every_split(smoke_repo):
     repo, _ = smoke_repo
     counts = yaml.safe_load((repo / "reports/metrics/datasets.json").read_text())
-    sizes = yaml.safe_load((repo / "conf/profile/smoke.yaml").read_text())["sizes"]
+    sizes = yaml.safe_load((repo / "params.yaml").read_text())["profile"]["sizes"]
     for split in ("gpsr_train", "egpsr_train", "gpsr2024_seen", "gpsr2024_unseen"):
         assert counts[split] == sizes[split]
     for split in ("alfred_train", "alfred_valid_seen", "alfred_valid_unseen"):

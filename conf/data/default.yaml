@@ -1,10 +1,10 @@
 commands:
-  # split -> which family, in which arena (arenas.seen / arenas.unseen), how many examples
+  # split -> which family, in which arena (arenas.seen / arenas.unseen), how many examples (size)
   splits:
-    gpsr_train: {family: gpsr, arena: seen, n: "${profile.sizes.gpsr_train}"}
-    egpsr_train: {family: egpsr, arena: seen, n: "${profile.sizes.egpsr_train}"}
-    gpsr2024_seen: {family: gpsr2024, arena: seen, n: "${profile.sizes.gpsr2024_seen}"}
-    gpsr2024_unseen: {family: gpsr2024, arena: unseen, n: "${profile.sizes.gpsr2024_unseen}"}
+    gpsr_train: {family: gpsr, arena: seen, size: "${profile.sizes.gpsr_train}"}
+    egpsr_train: {family: egpsr, arena: seen, size: "${profile.sizes.egpsr_train}"}
+    gpsr2024_seen: {family: gpsr2024, arena: seen, size: "${profile.sizes.gpsr2024_seen}"}
+    gpsr2024_unseen: {family: gpsr2024, arena: unseen, size: "${profile.sizes.gpsr2024_unseen}"}
   # share of objects the robot's semantic map leaves out (the world state keeps them all)
   map_omit_share: 0.1
   out_dir: ${paths.data}/commands

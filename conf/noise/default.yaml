@@ -21,3 +21,11 @@ model:                     # voiceplan.asr.noise.NoiseModel
   cutoff_keep: 0.6
   cutoff_wer: 0.1
   first_at_target: true    # the best hypothesis carries the target WER too, like a real recogniser's
+spoken:                    # real speech: espeak-ng synthesis -> Whisper (faster-whisper, CPU int8)
+  splits: ${noise.eval_splits}
+  sample_size: ${profile.sizes.spoken_per_split}   # commands sampled per split
+  model: base              # tiny.en | base (packaged wheels) | a local CTranslate2 dir | a hub id
+  diverse: true            # the paper's diverse beam search (else plain beam search, 4 best)
+  snr_db: null             # null: clean synthesis; a number: white noise at that SNR
+  out_dir: ${paths.data}/spoken
+  workdir: ${paths.data}/spoken/wav

@@ -1,10 +1,12 @@
+# @package _global_
 # The sizes of the paper's Table I and its training budget.
-name: paper
-sizes:
-  gpsr_train: 962
-  egpsr_train: 821
-  gpsr2024_seen: 200
-  gpsr2024_unseen: 200
-  alfred_max_per_split: null
-  catastrophic_train: 689
-  spoken_per_split: 200
+profile:
+  name: paper
+  sizes:
+    gpsr_train: 962
+    egpsr_train: 821
+    gpsr2024_seen: 200
+    gpsr2024_unseen: 200
+    alfred_max_per_split: null
+    catastrophic_train: 689
+    spoken_per_split: 200

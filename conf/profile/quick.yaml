@@ -1,11 +1,13 @@
+# @package _global_
 # The CPU default behind `make repro`: full-size command generation and ALFRED conversion (cheap),
 # and small budgets for the expensive LLM stages.
-name: quick
-sizes:
-  gpsr_train: 962
-  egpsr_train: 821
-  gpsr2024_seen: 200
-  gpsr2024_unseen: 200
-  alfred_max_per_split: null
-  catastrophic_train: 689
-  spoken_per_split: 10
+profile:
+  name: quick
+  sizes:
+    gpsr_train: 962
+    egpsr_train: 821
+    gpsr2024_seen: 200
+    gpsr2024_unseen: 200
+    alfred_max_per_split: null
+    catastrophic_train: 689
+    spoken_per_split: 10

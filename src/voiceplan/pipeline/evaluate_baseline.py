@@ -1,4 +1,5 @@
-"""Stage `evaluate_baseline`: the rule-based planner on every split, and on every simulated WER level."""
+"""Stage `evaluate_baseline`: the rule-based planner on every split, on every simulated WER level, and on
+the spoken sample (real synthesis + recognition)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -41,6 +42,14 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                 _, metrics = evaluate_planner(planner, examples, desc=f"rule {split} WER {float(level):.1f}")
                 sweep[split][f"{float(level):.1f}"] = _summary(metrics)
                 rows.append({"split": split, "wer": float(level), **_summary(metrics)})
+        spoken: dict[str, Any] = {}
+        for split in cfg.noise.spoken.splits:
+            planner = get_planner("rule", split_arena(cfg, split))
+            examples = load_examples(Path(cfg.noise.spoken.out_dir) / f"{split}.jsonl")
+            _, metrics = evaluate_planner(planner, examples, desc=f"rule {split} spoken")
+            spoken[split] = _summary(metrics)
+        write_json(reports / "metrics" / "baseline_spoken.json", spoken)
+        run_log.metrics_from(spoken, "spoken.")
         write_json(reports / "metrics" / "baseline.json", {s: {k: v for k, v in m.items() if k != "by_task_type"}
                                                            for s, m in clean.items()})
         write_json(reports / "metrics" / "baseline_wer.json", sweep)
@@ -51,4 +60,4 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         run_log.metrics_from({s: {k: v for k, v in m.items() if k != "by_task_type"} for s, m in clean.items()})
         run_log.metrics_from(sweep, "wer.")
         run_log.artifact(figure)
-    return {"clean": clean, "sweep": sweep}
+    return {"clean": clean, "sweep": sweep, "spoken": spoken}

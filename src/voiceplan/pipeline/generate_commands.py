@@ -24,7 +24,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         for split, split_spec in spec.splits.items():
             arena = load_arena(cfg.arenas[split_spec.arena])
             map_check = nearest_in_map_check(arena)
-            examples, report = generate_split(split_spec.family, arena, int(split_spec.n), int(cfg.seed),
+            examples, report = generate_split(split_spec.family, arena, int(split_spec.size), int(cfg.seed),
                                               split, float(spec.map_omit_share),
                                               check=lambda e: map_check(e) or executable_check(e))
             path = out_dir / f"{split}.jsonl"

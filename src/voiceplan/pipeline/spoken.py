@@ -1,0 +1,45 @@
+"""Stage `spoken`: real speech in front of the planner, on a sample of each eval split."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+from voiceplan.io import write_json, write_jsonl
+from voiceplan.pipeline.datasets import dataset_path, load_examples
+from voiceplan.pipeline.stage import StageError
+from voiceplan.tracking import tracked_run
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    from voiceplan.asr.recognize import Recognizer
+    from voiceplan.asr.speech import SpeechError, espeak_available
+    from voiceplan.asr.spoken import transcribe_sample
+
+    spec = cfg.noise.spoken
+    if not espeak_available():
+        raise StageError("espeak-ng is not installed: `make setup` installs it on Debian as root, "
+                         "else install it with your package manager (e.g. apt-get install espeak-ng)")
+    metrics: dict[str, Any] = {}
+    with tracked_run("spoken", {"seed": cfg.seed, "noise.spoken": OmegaConf.to_container(spec, resolve=True)},
+                     cfg) as run_log:
+        try:
+            recognizer = Recognizer(spec.model, diverse=bool(spec.diverse),
+                                    num_hypotheses=int(cfg.noise.n_hypotheses))
+        except SpeechError as exc:
+            raise StageError(str(exc)) from None
+        for split in spec.splits:
+            examples = load_examples(dataset_path(cfg, split))
+            spoken, split_metrics = transcribe_sample(examples, int(spec.sample_size), int(cfg.seed),
+                                                      Path(spec.workdir) / split, recognizer,
+                                                      snr_db=spec.snr_db)
+            write_jsonl(Path(spec.out_dir) / f"{split}.jsonl", (e.to_record() for e in spoken))
+            # timings vary run to run: MLflow gets them, the committed metrics file only what is reproducible
+            run_log.metrics_from({k: v for k, v in split_metrics.items() if "seconds" in k}, f"{split}.")
+            metrics[split] = {k: v for k, v in split_metrics.items() if "seconds" not in k}
+        out = Path(cfg.paths.reports) / "metrics" / "asr.json"
+        write_json(out, metrics)
+        run_log.metrics_from(metrics)
+        run_log.artifact(out)
+    return metrics
