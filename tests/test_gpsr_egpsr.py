@@ -13,6 +13,7 @@ import pytest
 from voiceplan.arenas.model import load_arena
 from voiceplan.commands import NotExecutable, TaskContext, WorldBuilder, egpsr, generate_split, gpsr, task_kinds
 from voiceplan.commands import legacy_common as lc
+from voiceplan.commands.common import count_templates, object_matches
 from voiceplan.commands.registry import REGISTRY
 from voiceplan.commands.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR, Plan, plan_json_schema
@@ -46,8 +47,8 @@ def test_every_task_kind_appears(splits, family, n_kinds):
 
 def test_template_counts_match_the_older_generators_size():
     # the older generators had 61 (GPSR) and 86 (EGPSR) templates; ours are at least as many
-    assert lc.count_templates(gpsr.TEMPLATES) >= 61
-    assert lc.count_templates(egpsr.TEMPLATES) >= 86
+    assert count_templates(gpsr.TEMPLATES) >= 61
+    assert count_templates(egpsr.TEMPLATES) >= 86
     for module in FAMILIES.values():
         assert all(len(variants) >= 1 for variants in module.TEMPLATES.values())
 
@@ -112,7 +113,7 @@ def test_plans_validate_and_use_only_arena_words(splits, family, arena_name):
             if "location" in data:
                 assert data["location"] in world_places, (e.command, data)
             if "object" in data:
-                assert any(lc.object_matches(arena, o, data["object"]) for o in e.world.objects), (e.command, data)
+                assert any(object_matches(arena, o, data["object"]) for o in e.world.objects), (e.command, data)
 
 
 @pytest.mark.parametrize("family", list(FAMILIES))
@@ -187,7 +188,7 @@ def test_incomplete_commands_go_to_the_nearest_matching_placement(splits):
                 if not lc.leaves_out_location(e.frame):
                     continue
                 ref = e.frame["slots"]["object"]
-                holding = {o.location for o in e.world.objects if lc.object_matches(arena, o, ref)}
+                holding = {o.location for o in e.world.objects if object_matches(arena, o, ref)}
                 dist = {loc: math.hypot(start.x - arena.location(loc).x, start.y - arena.location(loc).y)
                         for loc in holding}
                 nearest = min(dist, key=dist.get)

@@ -8,10 +8,10 @@ from __future__ import annotations
 from voiceplan.commands import legacy_common as lc
 from voiceplan.commands import steps
 from voiceplan.commands.builder import NotExecutable
+from voiceplan.commands.common import person_spots
 from voiceplan.commands.registry import Sample, TaskContext, task
 from voiceplan.commands.steps import a
 from voiceplan.commands.vocabulary import vocabulary
-from voiceplan.plans.schema import OPERATOR
 from voiceplan.world.goals import IsClosed, IsOpen, Told
 
 TEMPLATES: dict[str, dict[str, list[str]]] = {
@@ -139,108 +139,79 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
 }
 
 
-def _draft(ctx: TaskContext, kind: str) -> lc.Draft:
-    return lc.Draft(ctx, kind, TEMPLATES[kind])
-
-
 def _person_by(d: lc.Draft) -> str:
     return d.rng.choice(["name", "desc", "desc", "at"])
 
 
 @task("egpsr", "bring_by_description")
 def bring_by_description(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "bring_by_description")
+    d = lc.Draft(ctx, "bring_by_description", TEMPLATES)
     v = d.variant
     if v == "category_me":
         var, ref = lc.fetch_named(d, "category")
         d.deliver_to_operator(var, ref)
         return d.finish()
     if v.startswith("color"):
-        var, target_id, target = lc.fetch_colored(d, room_scope=v == "color_room",
-                                                  ref_mode=d.rng.choice(["name", "name", "category"]))
+        var, _, target = lc.fetch_colored(d, room_scope=v == "color_room",
+                                          ref_mode=d.rng.choice(["name", "name", "category"]))
     else:
-        var, target_id, target = lc.fetch_superlative(d, any_object=d.rng.random() < 0.25)
-    d.add([a("pick", object=var)])
-    if v == "superlative_place":
-        destination = d.placement(exclude=[target.location])
-        d.set("destination", destination)
-        d.place_on(var, destination, target_id)
-    else:
-        d.deliver_to_operator(var, target_id)
+        var, _, target = lc.fetch_superlative(d, any_object=d.rng.random() < 0.25)
+    lc.pick_and_deliver(d, var, target, to_placement=v == "superlative_place")
     return d.finish()
 
 
 @task("egpsr", "store")
 def store(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "store")
+    d = lc.Draft(ctx, "store", TEMPLATES)
     v = d.variant
     if v == "two":
-        first = d.object_spec()
-        lc.move_two(d, first, d.object_spec(exclude=[first.name]))
+        lc.move_two(d)
         return d.finish()
     var, ref = lc.fetch_from_room(d) if v == "room" else lc.fetch_named(d)
     taken_from = d.slots.get("source") or d.slots["room"]
-    destination = d.placement(exclude=[taken_from] + [loc.name for loc in d.arena.locations_in(taken_from)])
-    d.set("destination", destination)
-    d.place_on(var, destination, ref)
+    d.place_elsewhere(var, ref, exclude=[taken_from] + [loc.name for loc in d.arena.locations_in(taken_from)])
     return d.finish()
 
 
 @task("egpsr", "bring_to_person")
 def bring_to_person(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "bring_to_person")
+    d = lc.Draft(ctx, "bring_to_person", TEMPLATES)
     if d.variant == "superlative":
         var, ref, _ = lc.fetch_superlative(d, any_object=d.rng.random() < 0.25)
         d.add([a("pick", object=var)])
     else:
         var, ref = lc.fetch_named(d, d.rng.choice(["name", "name", "category"]))
-    person, pvar, _ = d.meet(d.rng.choice(["desc", "desc", "at"]))
-    d.give_to(var, pvar, person, ref)
+    d.give_to_someone(var, ref, d.rng.choice(["desc", "desc", "at"]))
     return d.finish()
 
 
 @task("egpsr", "chained_triple")
 def chained_triple(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "chained_triple")
+    d = lc.Draft(ctx, "chained_triple", TEMPLATES)
     v = d.variant
     if v == "go_find_bring":
         var, ref = lc.fetch_from_room(d)
         d.deliver_to_operator(var, ref)
-    elif v in ("go_take_place", "go_take_give"):
+    elif v in ("go_take_place", "take_place_tell"):
         var, ref = lc.fetch_named(d)
-        if v == "go_take_place":
-            destination = d.placement(exclude=[d.slots["source"]])
-            d.set("destination", destination)
-            d.place_on(var, destination, ref)
-        else:
-            person, pvar, _ = d.meet(_person_by(d))
-            d.give_to(var, pvar, person, ref)
-    elif v == "take_place_tell":
+        d.place_elsewhere(var, ref, exclude=[d.slots["source"]])
+        if v == "take_place_tell":
+            d.tell_operator_topic(d.topic())
+    elif v == "go_take_give":
         var, ref = lc.fetch_named(d)
-        destination = d.placement(exclude=[d.slots["source"]])
-        d.set("destination", destination)
-        d.place_on(var, destination, ref)
-        topic = d.topic()
-        d.set("topic", topic)
-        d.tell_operator_topic(topic)
+        d.give_to_someone(var, ref, _person_by(d))
     elif v == "tell_go_find":
-        topic = d.topic()
-        d.set("topic", topic)
-        d.tell_operator_topic(topic)
+        d.tell_operator_topic(d.topic())
         person, _, _ = d.meet(d.rng.choice(["name", "desc"]))
         lc.found(d, person)
     else:
         person, pvar, where = d.meet(d.rng.choice(["name", "desc"]))
         if v == "go_find_guide":
-            destination = d.destination(exclude=[where, d.room_of(where)])
-            d.set("destination", destination)
-            lc.guide_to(d, person, pvar, destination)
+            lc.guide_to(d, person, pvar, d.destination_away_from(where))
         elif v == "go_find_follow":
             lc.follow(d, person, pvar, None)
         elif v == "go_find_tell":
-            topic = d.topic()
-            d.set("topic", topic)
-            lc.tell_person_topic(d, person, pvar, topic)
+            lc.tell_person_topic(d, person, pvar, d.topic())
         else:  # go_find_answer
             lc.answer(d, person, pvar)
     return d.finish()
@@ -248,21 +219,21 @@ def chained_triple(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "count_objects")
 def count_objects(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "count_objects")
+    d = lc.Draft(ctx, "count_objects", TEMPLATES)
     lc.count_objects(d, room_scope=d.variant == "room")
     return d.finish()
 
 
 @task("egpsr", "count_people")
 def count_people(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "count_people")
+    d = lc.Draft(ctx, "count_people", TEMPLATES)
     lc.count_people(d, desc_share=1.0 if d.variant == "described" else 0.0)
     return d.finish()
 
 
 @task("egpsr", "describe_person")
 def describe_person(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "describe_person")
+    d = lc.Draft(ctx, "describe_person", TEMPLATES)
     attribute = d.variant
     # a description must not give the answer away
     kinds = [k for k in ("gesture", "pose", "clothing", "gender") if k != attribute]
@@ -274,7 +245,7 @@ def describe_person(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "describe_objects")
 def describe_objects(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "describe_objects")
+    d = lc.Draft(ctx, "describe_objects", TEMPLATES)
     if d.variant == "color":
         var, target_id, _ = lc.fetch_colored(d, ref_mode=d.rng.choice(["object", "object", "category"]))
     else:
@@ -286,23 +257,20 @@ def describe_objects(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "retrieve_from_storage")
 def retrieve_from_storage(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "retrieve_from_storage")
+    d = lc.Draft(ctx, "retrieve_from_storage", TEMPLATES)
     var, ref = lc.fetch_from_room(d, d.rng.choice(["name", "name", "category"]))
     if d.variant == "me":
         d.deliver_to_operator(var, ref)
     elif d.variant == "place":
-        destination = d.placement(exclude=[loc.name for loc in d.arena.locations_in(d.slots["room"])])
-        d.set("destination", destination)
-        d.place_on(var, destination, ref)
+        d.place_elsewhere(var, ref, exclude=[loc.name for loc in d.arena.locations_in(d.slots["room"])])
     else:
-        person, pvar, _ = d.meet(_person_by(d))
-        d.give_to(var, pvar, person, ref)
+        d.give_to_someone(var, ref, _person_by(d))
     return d.finish()
 
 
 @task("egpsr", "doors")
 def doors(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "doors")
+    d = lc.Draft(ctx, "doors", TEMPLATES)
     v = d.variant
     door_names = [loc.name for loc in d.arena.locations if loc.door]
     if not door_names:
@@ -315,23 +283,18 @@ def doors(ctx: TaskContext) -> Sample:
     d.add(steps.go(door) + [a("open" if opening else "close", destination=door)])
     d.goal(IsOpen(location=door) if opening else IsClosed(location=door))
     if v == "open_go":
-        room = d.room(exclude=[d.room_of(door)])
-        d.set("room", room)
-        d.add(steps.go(room))
-        lc.robot_at(d, room)
+        lc.go_and_stay(d, "room", d.room(exclude=[d.room_of(door)]))
     elif v == "open_bring":
         var, ref = lc.fetch_named(d)
         d.deliver_to_operator(var, ref)
     elif v == "close_back":
-        d.slots["back"] = OPERATOR
-        d.add(steps.go(OPERATOR))
-        lc.robot_at(d, d.arena.start)
+        lc.come_back_to_operator(d)
     return d.finish()
 
 
 @task("egpsr", "find_object")
 def find_object(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "find_object")
+    d = lc.Draft(ctx, "find_object", TEMPLATES)
     v = d.variant
     if v in ("room", "at"):
         lc.find_object_in(d, room_scope=v == "room")
@@ -346,13 +309,12 @@ def find_object(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "follow_guide")
 def follow_guide(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "follow_guide")
+    d = lc.Draft(ctx, "follow_guide", TEMPLATES)
     person, var, where = d.meet(d.rng.choice(["name", "name", "desc"]))
     if d.variant == "follow":
         lc.follow(d, person, var, None)
         return d.finish()
-    destination = d.destination(exclude=[where, d.room_of(where)])
-    d.set("destination", destination)
+    destination = d.destination_away_from(where)
     if d.variant == "follow_to":
         lc.follow(d, person, var, destination)
     else:
@@ -362,7 +324,7 @@ def follow_guide(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "greet")
 def greet(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "greet")
+    d = lc.Draft(ctx, "greet", TEMPLATES)
     person, var, _ = d.meet(_person_by(d))
     lc.greet(d, person, var)
     return d.finish()
@@ -373,10 +335,10 @@ def offer_to_all(ctx: TaskContext) -> Sample:
     """Everyone in a room: the robot visits each spot of the room in map order (surfaces, then the other
     locations; never doors) and offers to the one person standing there. The world puts exactly one
     person on every spot and no other person in the room, so the plan reaches everyone."""
-    d = _draft(ctx, "offer_to_all")
+    d = lc.Draft(ctx, "offer_to_all", TEMPLATES)
     room = d.person_room()
     d.set("room", room)
-    spots = sorted(lc.person_spots(d.arena, room), key=lambda loc: not loc.placement)
+    spots = sorted(person_spots(d.arena, room), key=lambda loc: not loc.placement)
     text = lc.offer_text(d)
     d.keep_scope_empty(room)
     for spot in spots:
@@ -390,7 +352,7 @@ def offer_to_all(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "meet_and_greet")
 def meet_and_greet(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "meet_and_greet")
+    d = lc.Draft(ctx, "meet_and_greet", TEMPLATES)
     v = d.variant
     if v in ("greet_by_name", "name_to_me"):
         person, var, _ = d.meet("at", named=True)
@@ -407,9 +369,7 @@ def meet_and_greet(ctx: TaskContext) -> Sample:
     person, var, where = d.meet(d.rng.choice(["name", "name", "desc"]))
     lc.greet(d, person, var)
     if v == "greet_guide":
-        destination = d.destination(exclude=[where, d.room_of(where)])
-        d.set("destination", destination)
-        lc.guide_to(d, person, var, destination)
+        lc.guide_to(d, person, var, d.destination_away_from(where))
     elif v == "greet_answer":
         lc.answer(d, person, var)
     return d.finish()
@@ -419,7 +379,7 @@ def meet_and_greet(ctx: TaskContext) -> Sample:
 def pour(ctx: TaskContext) -> Sample:
     """Pouring is not an executor action: the plan brings the drink to the container, finds the container
     and puts the drink down beside it (fetch drink; move_to + find_object container; place)."""
-    d = _draft(ctx, "pour")
+    d = lc.Draft(ctx, "pour", TEMPLATES)
     containers = [o for o in d.arena.objects if o.name in vocabulary()["pour_containers"]]
     drinks = [o for o in d.arena.objects if "drink" in o.category]
     if not containers or not drinks:
@@ -446,18 +406,14 @@ def pour(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "serve")
 def serve(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "serve")
+    d = lc.Draft(ctx, "serve", TEMPLATES)
     v = d.variant
     if v == "two":
-        first = d.object_spec(lc.party_category(d))
-        lc.move_two(d, first, d.object_spec(lc.party_category(d), exclude=[first.name]))
+        lc.move_two(d, party=True)
         return d.finish()
     var, ref = lc.fetch_party_object(d)
     if v == "person":
-        person, pvar, _ = d.meet(_person_by(d))
-        d.give_to(var, pvar, person, ref)
+        d.give_to_someone(var, ref, _person_by(d))
     else:
-        destination = d.placement(exclude=[d.slots["source"]])
-        d.set("destination", destination)
-        d.place_on(var, destination, ref)
+        d.place_elsewhere(var, ref, exclude=[d.slots["source"]])
     return d.finish()

@@ -7,9 +7,7 @@ plan with the recipes of `legacy_common`, and speaks the template. Template fiel
 from __future__ import annotations
 
 from voiceplan.commands import legacy_common as lc
-from voiceplan.commands import steps
 from voiceplan.commands.registry import Sample, TaskContext, task
-from voiceplan.commands.steps import a
 from voiceplan.commands.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR
 
@@ -109,13 +107,9 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
 }
 
 
-def _draft(ctx: TaskContext, kind: str) -> lc.Draft:
-    return lc.Draft(ctx, kind, TEMPLATES[kind])
-
-
 @task("gpsr", "find_people")
 def find_people(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "find_people")
+    d = lc.Draft(ctx, "find_people", TEMPLATES)
     v = d.variant
     if v in ("name_at", "name_desc"):
         person, var, _ = d.meet("at" if v == "name_at" else "desc", "room", named=True)
@@ -140,7 +134,7 @@ def find_people(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "find_objects")
 def find_objects(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "find_objects")
+    d = lc.Draft(ctx, "find_objects", TEMPLATES)
     v = d.variant
     if v in ("find_room", "find_at"):
         lc.find_object_in(d, room_scope=v == "find_room")
@@ -155,54 +149,41 @@ def find_objects(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "guide")
 def guide(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "guide")
+    d = lc.Draft(ctx, "guide", TEMPLATES)
     person, var, where = d.meet("name" if d.variant == "named" else "desc")
-    destination = d.destination(exclude=[where, d.room_of(where)])
-    d.set("destination", destination)
-    lc.guide_to(d, person, var, destination)
+    lc.guide_to(d, person, var, d.destination_away_from(where))
     return d.finish()
 
 
 @task("gpsr", "follow")
 def follow(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "follow")
+    d = lc.Draft(ctx, "follow", TEMPLATES)
     if d.variant == "me":
-        destination = d.destination(exclude=[d.arena.start, d.room_of(d.arena.start)])
-        d.set("destination", destination)
+        destination = d.destination_away_from(d.arena.start)
         d.slots["person"] = OPERATOR
         lc.follow_operator(d, destination)
         return d.finish()
     person, var, where = d.meet(d.rng.choice(["name", "name", "desc"]))
-    destination = None
-    if d.variant == "to":
-        destination = d.destination(exclude=[where, d.room_of(where)])
-        d.set("destination", destination)
-    lc.follow(d, person, var, destination)
+    lc.follow(d, person, var, d.destination_away_from(where) if d.variant == "to" else None)
     return d.finish()
 
 
 @task("gpsr", "follow_out_and_back")
 def follow_out_and_back(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "follow_out_and_back")
+    d = lc.Draft(ctx, "follow_out_and_back", TEMPLATES)
     person, var, where = d.meet(d.rng.choice(["name", "name", "desc"]))
-    destination = d.destination(exclude=[where, d.room_of(where), d.arena.start])
-    d.set("destination", destination)
+    destination = d.destination_away_from(where, also=[d.arena.start])
     lc.follow(d, person, var, destination)
     if d.variant == "to_me":
-        d.slots["back"] = OPERATOR
-        d.add(steps.go(OPERATOR))
-        lc.robot_at(d, d.arena.start)
+        lc.come_back_to_operator(d)
     else:
-        back = d.destination(exclude=[destination, d.room_of(destination)])
-        d.set("back", back)
-        d.add(steps.go(back))
-        lc.robot_at(d, back)
+        lc.go_and_stay(d, "back", d.destination(exclude=[destination, d.room_of(destination)]))
     return d.finish()
 
 
 @task("gpsr", "incomplete")
 def incomplete(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "incomplete")
+    d = lc.Draft(ctx, "incomplete", TEMPLATES)
     if d.variant == "something":
         spec = d.object_spec()
         source = d.source_for(spec)
@@ -227,74 +208,52 @@ def incomplete(ctx: TaskContext) -> Sample:
         d.set("destination", destination)
         d.place_on(var, destination, ref)
     else:
-        person, pvar, _ = d.meet("name")
-        d.give_to(var, pvar, person, ref)
+        d.give_to_someone(var, ref, "name")
     return d.finish()
 
 
 @task("gpsr", "deliver")
 def deliver(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "deliver")
+    d = lc.Draft(ctx, "deliver", TEMPLATES)
     var, ref = lc.fetch_named(d, d.rng.choice(["name", "name", "name", "category"]))
     if d.variant == "place":
-        destination = d.placement(exclude=[d.slots["source"]])
-        d.set("destination", destination)
-        d.place_on(var, destination, ref)
+        d.place_elsewhere(var, ref, exclude=[d.slots["source"]])
     elif d.variant == "me":
         d.deliver_to_operator(var, ref)
     else:
-        person, pvar, _ = d.meet(d.rng.choice(["name", "name", "desc"]))
-        d.give_to(var, pvar, person, ref)
+        d.give_to_someone(var, ref, d.rng.choice(["name", "name", "desc"]))
     return d.finish()
 
 
 @task("gpsr", "complex_manipulation")
 def complex_manipulation(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "complex_manipulation")
+    d = lc.Draft(ctx, "complex_manipulation", TEMPLATES)
     v = d.variant
     if v.startswith("superlative"):
-        var, target_id, target = lc.fetch_superlative(d, room_scope=v == "superlative_room",
-                                                      any_object=d.rng.random() < 0.25)
-        d.add([a("pick", object=var)])
-        if v == "superlative_place":
-            destination = d.placement(exclude=[target.location])
-            d.set("destination", destination)
-            d.place_on(var, destination, target.id)
-        else:
-            d.deliver_to_operator(var, target.id)
+        var, _, target = lc.fetch_superlative(d, room_scope=v == "superlative_room",
+                                              any_object=d.rng.random() < 0.25)
+        lc.pick_and_deliver(d, var, target, to_placement=v == "superlative_place")
         return d.finish()
-    first = d.object_spec()
     if v == "two_objects":
-        lc.move_two(d, first, d.object_spec(exclude=[first.name]))
+        lc.move_two(d)
         return d.finish()
-    source = d.source_for(first)
     # place_then_bring
-    d.put(first, source)
-    d.set("object", first.name, f"the {first.name}")
-    d.set("source", source)
-    destination = d.placement(exclude=[source])
-    d.set("destination", destination)
-    var = d.fetch(source, first.name)
-    d.place_on(var, destination, first.name)
-    second = d.object_spec(exclude=[first.name])
-    source2 = d.source_for(second, exclude=[destination])
-    d.put(second, source2)
-    d.set("object2", second.name, f"the {second.name}")
-    d.set("source2", source2)
-    var2 = d.fetch(source2, second.name)
-    d.deliver_to_operator(var2, second.name)
+    var, first = lc.fetch_named(d)  # by name: the reference is the object's name
+    d.place_elsewhere(var, first, exclude=[d.slots["source"]])
+    source2, second = lc.place_named(d, d.object_spec(exclude=[first]), "name",
+                                     exclude_sources=[d.slots["destination"]], suffix="2")
+    d.deliver_to_operator(d.fetch(source2, second), second)
     return d.finish()
 
 
 @task("gpsr", "party_host")
 def party_host(ctx: TaskContext) -> Sample:
-    d = _draft(ctx, "party_host")
+    d = lc.Draft(ctx, "party_host", TEMPLATES)
     v = d.variant
     dialogue = vocabulary()["dialogue"]
     if v == "serve":
         var, ref = lc.fetch_party_object(d)
-        person, pvar, _ = d.meet(d.rng.choice(["name", "desc"]))
-        d.give_to(var, pvar, person, ref)
+        d.give_to_someone(var, ref, d.rng.choice(["name", "desc"]))
     elif v == "offer":
         text = lc.offer_text(d)
         person, pvar, _ = d.meet(d.rng.choice(["name", "desc"]))
@@ -312,7 +271,5 @@ def party_host(ctx: TaskContext) -> Sample:
     else:  # welcome
         person, pvar, where = d.meet(d.rng.choice(["name", "desc"]))
         lc.greet(d, person, pvar)
-        destination = d.destination(exclude=[where, d.room_of(where)])
-        d.set("destination", destination)
-        lc.guide_to(d, person, pvar, destination)
+        lc.guide_to(d, person, pvar, d.destination_away_from(where))
     return d.finish()

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from voiceplan.arenas.model import ArenaObject
 from voiceplan.commands.builder import NotExecutable
+from voiceplan.commands.common import count_templates, metric, object_matches, unused_name
 from voiceplan.commands.gpsr2024_parts import (
     ObjRef, Scene, Who, object_followup, person_followup, who_phrase,
 )
@@ -23,7 +24,7 @@ from voiceplan.plans.schema import OPERATOR
 from voiceplan.world.goals import (
     Answered, FoundObject, FoundPerson, Followed, Guided, Holding, Told,
 )
-from voiceplan.world.state import Person, WorldObject
+from voiceplan.world.state import Person
 
 FAMILY = "gpsr2024"
 
@@ -116,7 +117,7 @@ GESTURE_OR_POSE = ("gesture", "pose")
 
 def template_count() -> tuple[int, int]:
     """(task templates, follow-up templates) of the gpsr2024 grammar."""
-    return sum(len(ts) for variants in TEMPLATES.values() for ts in variants.values()), _followup_template_count()
+    return count_templates(TEMPLATES), _followup_template_count()
 
 
 def _template(scene: Scene, kind: str, variant: str = "") -> str:
@@ -142,9 +143,7 @@ def go_find(ctx: TaskContext) -> Sample:
                             {"place": place, "object": ref.ref}, steps, [FoundObject(object=ref.ref)],
                             place=place, obj=ref.phrase)
     place = scene.pick(_person_places(scene), "place with people")
-    who = scene.new_who(("name",) if variant == "meet" else GESTURE_OR_POSE)
-    person = scene.place_person(place, who)
-    steps, _ = find_person(scene.vars, place, who.person, who.info)
+    who, person, steps, _ = scene.meet(place, ("name",) if variant == "meet" else GESTURE_OR_POSE)
     return scene.sample("go_find", _template(scene, "go_find", variant),
                         {"place": place, "person": who.frame()}, steps, [FoundPerson(person=person.id)],
                         place=place, who_here=who_phrase(ctx.rng, who))
@@ -196,61 +195,49 @@ def find_person_then(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     variant = ctx.rng.choice(sorted(TEMPLATES["find_person_then"]))
     room = scene.pick(scene.person_rooms(), "room with people")
-    who = scene.new_who(("name",) if variant == "meet" else GESTURE_OR_POSE)
-    person = scene.place_person(room, who)
-    steps, var = find_person(scene.vars, room, who.person, who.info)
+    who, person, steps, var = scene.meet(room, ("name",) if variant == "meet" else GESTURE_OR_POSE)
     follow = person_followup(scene, var, person)
     return scene.sample("find_person_then", _template(scene, "find_person_then", variant),
                         {"room": room, "person": who.frame(), "followup": follow.frame},
                         steps + follow.steps, [FoundPerson(person=person.id)] + follow.goals,
-                        room=room, who=who_phrase(ctx.rng, who, scene.place_phrase(room)),
-                        who_here=who_phrase(ctx.rng, who), follow=follow.phrase)
+                        room=room, **scene.who_words(who, room), follow=follow.phrase)
 
 
 @task(FAMILY, "greet_person")
 def greet_person(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     room = scene.pick(scene.person_rooms(), "room with people")
-    who = scene.new_who(("name", "clothing"))
-    person = scene.place_person(room, who)
-    steps, var = find_person(scene.vars, room, who.person, who.info)
+    who, person, steps, var = scene.meet(room, ("name", "clothing"))
     follow = person_followup(scene, var, person)
     hello = vocabulary()["dialogue"]["greeting"]
     return scene.sample("greet_person", _template(scene, "greet_person"),
                         {"room": room, "person": who.frame(), "followup": follow.frame},
                         steps + say_to(var, hello) + follow.steps,
                         [Told(person=person.id, text=hello)] + follow.goals,
-                        room=room, who=who_phrase(ctx.rng, who, scene.place_phrase(room)),
-                        who_here=who_phrase(ctx.rng, who), follow=follow.phrase)
+                        room=room, **scene.who_words(who, room), follow=follow.phrase)
 
 
 @task(FAMILY, "tell_topic")
 def tell_topic(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     room = scene.pick(scene.person_rooms(), "room with people")
-    who = scene.new_who(("gesture",))
-    person = scene.place_person(room, who)
+    who, person, steps, var = scene.meet(room, ("gesture",))
     topic = ctx.rng.choice(vocabulary()["tell_topics"])
-    steps, var = find_person(scene.vars, room, who.person, who.info)
     return scene.sample("tell_topic", _template(scene, "tell_topic"),
                         {"room": room, "person": who.frame(), "topic": topic},
                         steps + say_to(var, topic), [Told(person=person.id, text=topic)],
-                        topic=topic, room=room, who=who_phrase(ctx.rng, who, scene.place_phrase(room)),
-                        who_here=who_phrase(ctx.rng, who))
+                        topic=topic, room=room, **scene.who_words(who, room))
 
 
 @task(FAMILY, "answer_question")
 def answer_question(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     room = scene.pick(scene.person_rooms(), "room with people")
-    who = scene.new_who(GESTURE_OR_POSE)
-    person = scene.place_person(room, who)
-    steps, var = find_person(scene.vars, room, who.person, who.info)
+    who, person, steps, var = scene.meet(room, GESTURE_OR_POSE)
     return scene.sample("answer_question", _template(scene, "answer_question"),
                         {"room": room, "person": who.frame()},
                         steps + [a("answer_question", person=var)], [Answered(person=person.id)],
-                        room=room, who=who_phrase(ctx.rng, who, scene.place_phrase(room)),
-                        who_here=who_phrase(ctx.rng, who))
+                        room=room, **scene.who_words(who, room))
 
 
 @task(FAMILY, "meet_then_find")
@@ -260,9 +247,7 @@ def meet_then_find(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     source = scene.pick(scene.spots(), "place for a person")
     room = scene.room_of(source)
-    who = scene.new_who(("name",))
-    person = scene.place_person(source, who)
-    steps, var = find_person(scene.vars, source, who.person)
+    who, person, steps, var = scene.meet(source, ("name",))
     steps += [a("move_to", destination=room), a("find_person", person=var)]
     return scene.sample("meet_then_find", _template(scene, "meet_then_find"),
                         {"name": who.value, "source": source, "room": room}, steps,
@@ -275,9 +260,7 @@ def follow_named(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     source = scene.pick(scene.spots(), "place for a person")
     room = scene.pick([r for r in scene.arena.rooms if r != scene.room_of(source)], "other room")
-    who = scene.new_who(("name",))
-    person = scene.place_person(source, who)
-    steps, var = find_person(scene.vars, source, who.person)
+    who, person, steps, var = scene.meet(source, ("name",))
     return scene.sample("follow_named", _template(scene, "follow_named"),
                         {"name": who.value, "source": source, "destination": room},
                         steps + [a("follow", person=var, destination=room)],
@@ -289,30 +272,24 @@ def follow_named(ctx: TaskContext) -> Sample:
 def follow_gesture(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     place = scene.pick(_person_places(scene), "place with people")
-    who = scene.new_who(GESTURE_OR_POSE)
-    person = scene.place_person(place, who)
-    steps, var = find_person(scene.vars, place, who.person, who.info)
+    who, person, steps, var = scene.meet(place, GESTURE_OR_POSE)
     return scene.sample("follow_gesture", _template(scene, "follow_gesture"),
                         {"place": place, "person": who.frame()},
                         steps + [a("follow", person=var)], [Followed(person=person.id)],
-                        place=place, who=who_phrase(ctx.rng, who, scene.place_phrase(place)),
-                        who_here=who_phrase(ctx.rng, who))
+                        place=place, **scene.who_words(who, place))
 
 
 @task(FAMILY, "guide_person")
 def guide_person(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     source = scene.pick(scene.spots(), "place for a person")
-    dest = scene.pick([d for d in scene.destinations(scene.room_of(source))], "destination")
-    who = scene.new_who(("name", "gesture", "pose", "clothing"))
-    person = scene.place_person(source, who)
-    steps, var = find_person(scene.vars, source, who.person, who.info)
+    dest = scene.pick(scene.destinations(scene.room_of(source)), "destination")
+    who, person, steps, var = scene.meet(source, ("name", "gesture", "pose", "clothing"))
     return scene.sample("guide_person", _template(scene, "guide_person"),
                         {"person": who.frame(), "source": source, "destination": dest},
                         steps + [a("guide", person=var, destination=dest)],
                         [Guided(person=person.id, location=dest)],
-                        source=source, dest=dest, who=who_phrase(ctx.rng, who, scene.place_phrase(source)),
-                        who_here=who_phrase(ctx.rng, who))
+                        source=source, dest=dest, **scene.who_words(who, source))
 
 
 # counting ------------------------------------------------------------------------------------------------
@@ -373,7 +350,7 @@ def count_clothing(ctx: TaskContext) -> Sample:
 # telling what the robot finds out -----------------------------------------------------------------------
 def _attribute_person(scene: Scene, where: str, attribute: str) -> Person:
     """The one person at `where` (a name when the name will be asked for)."""
-    extra = {"name": scene.builder.random_name(scene.used_names())} if attribute == "name" else {}
+    extra = {"name": unused_name(scene.builder)} if attribute == "name" else {}
     return scene.place_person(where, Who("any"), **extra)
 
 
@@ -411,13 +388,6 @@ def relay_person_info(ctx: TaskContext) -> Sample:
                         attribute=attribute, source=source, dest=dest)
 
 
-def _measure(obj: WorldObject | ArenaObject, superlative: str) -> float:
-    """The value a superlative maximises (vocabulary.yaml maps e.g. `lightest` to `-weight_g`)."""
-    key = vocabulary()["superlatives"][superlative]
-    sign, attr = (-1.0, key[1:]) if key.startswith("-") else (1.0, key)
-    return sign * float(getattr(obj, attr))
-
-
 def _superlative_set(scene: Scene, thing: str, superlative: str, tries: int = 10) -> list[ArenaObject]:
     """2-4 distinct objects matching `thing` (plus up to 2 others) whose `superlative` one is strictly
     extreme, so the answer is unique."""
@@ -426,7 +396,7 @@ def _superlative_set(scene: Scene, thing: str, superlative: str, tries: int = 10
         k = scene.rng.randint(min(2, len(pool)), min(4, len(pool)))
         chosen = scene.rng.sample(pool, k)
         chosen += [scene.rng.choice(scene.arena.objects) for _ in range(scene.rng.randint(0, 2))]
-        values = sorted((_measure(o, superlative) for o in chosen if o in pool), reverse=True)
+        values = sorted((metric(o, superlative) for o in chosen if o in pool), reverse=True)
         if len(values) == 1 or values[0] != values[1]:
             return chosen
     raise NotExecutable("superlative: no set of objects with a unique extreme")
@@ -444,8 +414,8 @@ def tell_object_property(ctx: TaskContext) -> Sample:
     thing = "object" if ctx.rng.random() < 0.5 else ctx.rng.choice(scene.arena.categories).singular
     for spec in _superlative_set(scene, thing, superlative):
         scene.place_object(place, ObjRef(ref=spec.name, phrase="", name=spec.name))
-    matches = [o for o in scene.builder.objects if scene.object_matches(o, thing)]
-    best = max(matches, key=lambda o: _measure(o, superlative))
+    matches = [o for o in scene.builder.objects if object_matches(scene.arena, o, thing)]
+    best = max(matches, key=lambda o: metric(o, superlative))
     # Every object on the placement is placed here: distractors go elsewhere.
     placed = {o.id for o in scene.builder.objects}
     scene.keep_objects(lambda o: o.location != place or o.id in placed)

@@ -3,7 +3,8 @@ scene a command is executed in, and the follow-ups ("... and guide them to the k
 
 The command language is kept regular so a rule-based parser can invert it: every phrase below is built
 from one of a few fixed patterns around arena words (locations, rooms, objects, names) and the word lists
-in vocabulary.yaml.
+in vocabulary.yaml. The rules every family shares (object matching, superlatives, where people stand,
+articles) come from `common`.
 """
 from __future__ import annotations
 
@@ -15,6 +16,10 @@ from typing import Any
 
 from voiceplan.arenas.model import Arena
 from voiceplan.commands.builder import NotExecutable, WorldBuilder
+from voiceplan.commands.common import (
+    article, destinations, in_scope, object_matches, person_rooms, person_spots, place_phrase, placements_in,
+    room_of, unused_name,
+)
 from voiceplan.commands.registry import Sample, TaskContext
 from voiceplan.commands.steps import (
     Vars, a, deliver_to_operator, find_person, go, say_to,
@@ -46,11 +51,6 @@ def render(rng: random.Random, template: str, **slots: str) -> str:
         else:
             raise KeyError(f"template slot {name!r} not given: {template!r}")
     return " ".join(template.format(**values).split())
-
-
-def indefinite(word: str) -> str:
-    """`a` or `an` before `word` ("an orange t shirt")."""
-    return "an" if word[:1].lower() in "aeiou" else "a"
 
 
 # people ---------------------------------------------------------------------------------------------
@@ -95,16 +95,15 @@ class Who:
         return {self.kind: self.value} if self.value else {}
 
 
-def who_phrase(rng: random.Random, who: Who, where: str = "", article: str | None = None) -> str:
+def who_phrase(rng: random.Random, who: Who, where: str = "", determiner: str | None = None) -> str:
     """A noun phrase for `who`, with the place phrase `where` ("in the kitchen", "at the desk", "")."""
     if who.kind == "name":
         return f"{who.value} {where}"
-    art = article or rng.choice(["the", "a"])
+    art = determiner or rng.choice(["the", "a"])
     if who.kind == "any" or not who.value:
         return f"the person {where}"
     if who.kind == "clothing":
-        color = who.value.split(" ", 1)[0]
-        clothes = f"{indefinite(color)} {who.value}"
+        clothes = article(who.value)
         return rng.choice([f"{art} person wearing {clothes} {where}",
                            f"{art} person {where} who is wearing {clothes}"])
     forms = [f"{art} person {who.value} {where}", f"{art} person {where} who is {who.value}"]
@@ -150,53 +149,42 @@ class Scene:
         return name in self.arena.rooms
 
     def room_of(self, name: str) -> str:
-        return name if self.is_room(name) else self.arena.location(name).room
+        return room_of(self.arena, name)
 
     def place_phrase(self, name: str) -> str:
         """"in the kitchen" for a room, "at the desk" for a location."""
-        return f"in the {name}" if self.is_room(name) else f"at the {name}"
+        return place_phrase(self.arena, name)
 
     def spots(self, room: str | None = None) -> list[str]:
-        """Where people can stand: not a door, not the robot's start (the operator stands there)."""
-        return [loc.name for loc in self.arena.locations
-                if not loc.door and loc.name != self.builder.start and (room is None or loc.room == room)]
+        """Where people can stand (common.person_spots, from this world's start)."""
+        return [loc.name for loc in person_spots(self.arena, room, self.builder.start)]
 
     def person_rooms(self) -> list[str]:
-        """Rooms a person is looked for in; the start room is left out so `person` never means the operator."""
-        start_room = self.arena.location(self.builder.start).room
-        return [r for r in self.arena.rooms if r != start_room and self.spots(r)]
+        """Rooms a person is looked for in (common.person_rooms, from this world's start)."""
+        return person_rooms(self.arena, self.builder.start)
 
     def placements(self, room: str | None = None) -> list[str]:
-        return [loc.name for loc in self.arena.placements if room is None or loc.room == room]
+        return [loc.name for loc in placements_in(self.arena, room)]
 
     def object_rooms(self) -> list[str]:
         return [r for r in self.arena.rooms if self.placements(r)]
 
     def destinations(self, away_from: str) -> list[str]:
         """Rooms and locations (not doors) a person can be guided or followed to from the room `away_from`."""
-        rooms = [r for r in self.arena.rooms if r != away_from]
-        locations = [loc.name for loc in self.arena.locations if not loc.door and loc.room != away_from]
-        return rooms + locations
+        return destinations(self.arena, [away_from])
 
     def pick(self, options: list[str], what: str) -> str:
         if not options:
             raise NotExecutable(f"arena has no {what}")
         return self.rng.choice(options)
 
-    def in_scope(self, p: Person, where: str) -> bool:
-        """Whether `p` is among the people the robot sees at location / in room `where`."""
-        return p.location == where or self.room_of(p.location) == where
-
     # people ---------------------------------------------------------------------------------------
-    def used_names(self) -> set[str]:
-        return {p.name for p in self.builder.people if p.name}
-
     def new_who(self, kinds: tuple[str, ...]) -> Who:
         """A random person description of one of `kinds`."""
         vocab = vocabulary()
         kind = self.rng.choice(kinds)
         if kind == "name":
-            return Who("name", self.builder.random_name(self.used_names()))
+            return Who("name", unused_name(self.builder))
         if kind == "gesture":
             return Who("gesture", self.rng.choice(self.arena.gestures))
         if kind == "pose":
@@ -204,6 +192,10 @@ class Scene:
         if kind == "clothing":
             return Who("clothing", f"{self.rng.choice(vocab['colors'])} {self.rng.choice(vocab['garments'])}")
         return Who("any")
+
+    def who_words(self, who: Who, where: str) -> dict[str, str]:
+        """Template words `who` ("the waving person in the kitchen") and `who_here` (without the place)."""
+        return {"who": who_phrase(self.rng, who, self.place_phrase(where)), "who_here": who_phrase(self.rng, who)}
 
     def place_person(self, where: str, who: Who, unique: bool = True, tries: int = 20,
                      **attributes: str) -> Person:
@@ -221,11 +213,19 @@ class Scene:
             raise NotExecutable(f"a person by {who.kind} would break another reference")
         if unique:
             def ok(q: Person, where: str = where, who: Who = who) -> bool:
-                return not (self.in_scope(q, where) and who.matches(q))
+                return not (in_scope(self.arena, where, q.location) and who.matches(q))
             if not all(ok(q) for q in self.builder.people if q is not person):
                 raise NotExecutable(f"a person by {who.kind} would be ambiguous")
             self._person_rules.append((person.id, ok))
         return person
+
+    def meet(self, where: str, kinds: tuple[str, ...]) -> tuple[Who, Person, list[Action], str]:
+        """A new person described by one of `kinds`, the only match at `where`, and the plan steps that
+        go there and find them: (who, person, steps, person variable)."""
+        who = self.new_who(kinds)
+        person = self.place_person(where, who)
+        steps, var = find_person(self.vars, where, who.person, who.info)
+        return who, person, steps, var
 
     # objects --------------------------------------------------------------------------------------
     def new_object_ref(self, by_category_share: float = 0.4) -> ObjRef:
@@ -233,16 +233,8 @@ class Scene:
         spec = self.rng.choice(self.arena.objects)
         if self.rng.random() < by_category_share:
             cat = self.arena.category(spec.category)
-            return ObjRef(ref=cat.singular, phrase=f"{indefinite(cat.singular)} {cat.singular}",
-                          category=cat.name)
+            return ObjRef(ref=cat.singular, phrase=article(cat.singular), category=cat.name)
         return ObjRef(ref=spec.name, phrase=f"the {spec.name}", name=spec.name)
-
-    def object_matches(self, o: WorldObject, ref: str) -> bool:
-        """docs/actions.md: an object matches its id, name, category (plural or singular), or `object`."""
-        if ref in (o.id, o.name, "object"):
-            return True
-        cat = self.arena.category(o.category)
-        return ref in (cat.name, cat.singular)
 
     def place_object(self, where: str, ref: ObjRef) -> WorldObject:
         """Put an object matching `ref` on placement `where` (or on a placement in room `where`)."""
@@ -325,13 +317,11 @@ def object_followup(scene: Scene, obj_var: str, ref: ObjRef, source: str) -> Fol
     if kind == "place":
         dest = scene.pick([p for p in scene.placements() if p != source], "other placement")
         # The goal must not hold before the plan runs: nothing matching `ref` starts on `dest`.
-        scene.keep_objects(lambda o, dest=dest: not (o.location == dest and scene.object_matches(o, ref.ref)))
+        scene.keep_objects(lambda o, dest=dest: not (o.location == dest and object_matches(scene.arena, o, ref.ref)))
         return Followup(render(rng, template, dest=dest), go(dest) + [a("place", object=obj_var, destination=dest)],
                         [ObjectAt(object=ref.ref, location=dest)], {"action": "place", "destination": dest})
     room = scene.pick(scene.person_rooms(), "room with people")
-    who = scene.new_who(("name", "gesture", "pose", "clothing"))
-    person = scene.place_person(room, who)
-    steps, person_var = find_person(scene.vars, room, who.person, who.info)
+    who, person, steps, person_var = scene.meet(room, ("name", "gesture", "pose", "clothing"))
     return Followup(render(rng, template, who=who_phrase(rng, who, scene.place_phrase(room))),
                     steps + [a("give", object=obj_var, person=person_var)],
                     [Holding(person=person.id, object=ref.ref)],

@@ -3,7 +3,8 @@
 EGPSR grew out of GPSR, so their task kinds overlap. Each recipe here builds one piece of a command at
 once -- what the world must hold, the ground-truth plan steps (through `steps`), the goals, the frame
 slots and the words a template speaks -- and guards the distractors that would change the answer.
-The family modules (`gpsr.py`, `egpsr.py`) only hold their templates and combine recipes.
+The family modules (`gpsr.py`, `egpsr.py`) only hold their templates and combine recipes. What every
+family shares with gpsr2024 (object matching, superlatives, where people stand, articles) is in `common`.
 
 Templates are plain strings: `{word}` is a slot word set by a recipe, or a verb group of
 vocabulary.yaml (`{take}` -> take / get / grasp / ...), or a list-valued top-level key (`{bring_me}`).
@@ -32,9 +33,13 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from voiceplan.arenas.model import Arena, ArenaLocation, ArenaObject
+from voiceplan.arenas.model import Arena, ArenaObject
 from voiceplan.commands import steps
 from voiceplan.commands.builder import NotExecutable
+from voiceplan.commands.common import (
+    article, destinations, in_scope, metric, object_matches, person_rooms, person_spots, place_phrase,
+    placements_in, room_of, spec_matches, unused_name,
+)
 from voiceplan.commands.registry import Sample, TaskContext
 from voiceplan.commands.steps import Vars, a
 from voiceplan.commands.vocabulary import vocabulary
@@ -95,30 +100,7 @@ def template_fields(template: str) -> list[str]:
     return _FIELD.findall(template)
 
 
-def article(phrase: str) -> str:
-    """`a coke`, `an apple`."""
-    return ("an " if phrase[:1] in "aeiou" else "a ") + phrase
-
-
-def count_templates(table: Mapping[str, Templates]) -> int:
-    """How many templates a family has (over all its task kinds and their variants)."""
-    return sum(len(ts) for kind in table.values() for ts in kind.values())
-
-
-# --- matching (docs/actions.md, "Resolving references") -------------------------------------------
-
-def object_matches(arena: Arena, obj: WorldObject, ref: str) -> bool:
-    if ref in (obj.id, obj.name, "object"):
-        return True
-    cat = arena.category(obj.category)
-    return ref in (cat.name, cat.singular)
-
-
-def spec_matches(arena: Arena, spec: ArenaObject, ref: str) -> bool:
-    """Whether any instance of the arena object `spec` would match `ref` (by name or category)."""
-    cat = arena.category(spec.category)
-    return ref in (spec.name, "object", cat.name, cat.singular)
-
+# --- matching people (objects: common.object_matches) ---------------------------------------------
 
 def person_info_matches(person: Person, info: str | None) -> bool:
     if info is None:
@@ -130,25 +112,6 @@ def person_info_matches(person: Person, info: str | None) -> bool:
 
 def person_matches(person: Person, ref: str, info: str | None = None) -> bool:
     return (ref == "person" or person.name == ref) and person_info_matches(person, info)
-
-
-def in_scope(arena: Arena, where: str, location: str) -> bool:
-    """Whether something on/at `location` is in the robot's scope at `where` (a location or a room)."""
-    if where == location:
-        return True
-    if where in arena.rooms:
-        try:
-            return arena.location(location).room == where
-        except KeyError:  # held by someone: not on a location
-            return False
-    return False
-
-
-def metric(obj: WorldObject | ArenaObject, superlative: str) -> float:
-    """The value a superlative maximises (vocabulary `superlatives`: `-size_cm` means smallest)."""
-    field = vocabulary()["superlatives"][superlative]
-    sign = -1.0 if field.startswith("-") else 1.0
-    return sign * float(getattr(obj, field.lstrip("-")))
 
 
 # --- people descriptions ----------------------------------------------------------------------------
@@ -197,23 +160,7 @@ def pronouns(person: Person, arena: Arena | None = None) -> dict[str, str]:
     return {"pron": "them", "poss": "their", "subj_is": "they are"}
 
 
-# --- arena geography --------------------------------------------------------------------------------
-
-def person_spots(arena: Arena, room: str | None = None) -> list[ArenaLocation]:
-    """Where a person can stand: not a door, not the operator's spot at the robot's start."""
-    return [loc for loc in arena.locations
-            if not loc.door and loc.name != arena.start and (room is None or loc.room == room)]
-
-
-def person_rooms(arena: Arena) -> list[str]:
-    """Rooms searched for people: ones with spots, except the start room (the operator stands there)."""
-    start_room = arena.location(arena.start).room
-    return [r for r in arena.rooms if r != start_room and person_spots(arena, r)]
-
-
-def placements_in(arena: Arena, room: str) -> list[ArenaLocation]:
-    return [loc for loc in arena.placements if loc.room == room]
-
+# --- arena geography (the rest: common) ------------------------------------------------------------
 
 def distance_from_start(arena: Arena, location: str) -> float:
     start, loc = arena.location(arena.start), arena.location(location)
@@ -230,12 +177,14 @@ class Draft:
     only when no guard registered by a recipe rejects it.
     """
 
-    def __init__(self, ctx: TaskContext, kind: str, table: Templates) -> None:
+    def __init__(self, ctx: TaskContext, kind: str, family: Mapping[str, Templates]) -> None:
+        """A draft of task kind `kind`, with a template of the family's table (kind -> variant -> templates)."""
         self.ctx = ctx
         self.arena = ctx.arena
         self.rng = ctx.rng
         self.builder = ctx.builder
         self.kind = kind
+        table = family[kind]
         self.variant = self.rng.choice(list(table))
         self.template = self.rng.choice(list(table[self.variant]))
         self.vars = Vars()
@@ -285,7 +234,7 @@ class Draft:
         return cat.name, cat.singular
 
     def placement(self, exclude: Sequence[str] = (), room: str | None = None) -> str:
-        pool = [p.name for p in self.arena.placements if p.name not in exclude and (room is None or p.room == room)]
+        pool = [p.name for p in placements_in(self.arena, room) if p.name not in exclude]
         if not pool:
             raise NotExecutable(f"no placement left in {room or 'the arena'}")
         return self.rng.choice(pool)
@@ -321,20 +270,25 @@ class Draft:
 
     def destination(self, exclude: Sequence[str] = ()) -> str:
         """Where to guide or follow someone to: a room or a location that is not a door."""
-        pool = [r for r in self.arena.rooms if r not in exclude]
-        pool += [loc.name for loc in self.arena.locations if not loc.door and loc.name not in exclude
-                 and loc.room not in exclude]
-        return self.rng.choice(pool)
+        return self.rng.choice(destinations(self.arena, exclude))
+
+    def destination_away_from(self, where: str, also: Sequence[str] = ()) -> str:
+        """A `destination` outside the room of `where` (and not in `also`), set as slot/word `destination`."""
+        destination = self.destination(exclude=[where, self.room_of(where), *also])
+        self.set("destination", destination)
+        return destination
 
     def room_of(self, place: str) -> str:
-        return place if place in self.arena.rooms else self.arena.location(place).room
+        return room_of(self.arena, place)
 
     def name(self) -> str:
-        taken = {p.name for p in self.builder.people if p.name}
-        return self.builder.random_name(taken)
+        return unused_name(self.builder)
 
     def topic(self) -> str:
-        return self.rng.choice(vocabulary()["tell_topics"])
+        """Something to tell, set as slot/word `topic`."""
+        topic = self.rng.choice(vocabulary()["tell_topics"])
+        self.set("topic", topic)
+        return topic
 
     # objects -----------------------------------------------------------------------------------------
     def put(self, spec: ArenaObject, where: str, color: str | None = None) -> WorldObject:
@@ -365,6 +319,12 @@ class Draft:
         self.add(steps.deliver_to_operator(var))
         self.goal(Holding(person=OPERATOR, object=goal_ref))
 
+    def place_elsewhere(self, var: str, goal_ref: str, exclude: Sequence[str]) -> None:
+        """Take the held object to a placement not in `exclude` (slot/word `destination`) and put it there."""
+        destination = self.placement(exclude=exclude)
+        self.set("destination", destination)
+        self.place_on(var, destination, goal_ref)
+
     def place_on(self, var: str, destination: str, goal_ref: str) -> None:
         """Take the held object to `destination` and put it there."""
         self.add(steps.go(destination))
@@ -380,6 +340,11 @@ class Draft:
     def give_to(self, var: str, person_var: str, person: Person, goal_ref: str) -> None:
         self.add([a("give", object=var, person=person_var)])
         self.goal(Holding(person=person.id, object=goal_ref))
+
+    def give_to_someone(self, var: str, goal_ref: str, by: str) -> None:
+        """Meet a person (`meet(by)`: by name, description or place) and hand them the held object."""
+        person, person_var, _ = self.meet(by)
+        self.give_to(var, person_var, person, goal_ref)
 
     def superlative_set(self, where: str, ref: str, category: str | None, superlative: str) -> WorldObject:
         """Two or three objects matching `ref` in scope with one clear extreme; returns the extreme one."""
@@ -454,9 +419,8 @@ class Draft:
         if info:
             self.slots["person_info" + suffix] = info
         self.slots["person_location" + suffix] = where
-        in_where = f"in the {where}" if where in self.arena.rooms else f"at the {where}"
-        self.word(**{k + suffix: v for k, v in
-                     dict(who=who, where=where, in_where=in_where, **pronouns(person, self.arena)).items()})
+        self.word(**{k + suffix: v for k, v in dict(who=who, where=where, in_where=place_phrase(self.arena, where),
+                                                     **pronouns(person, self.arena)).items()})
         return person, where, ref, info
 
     def meet(self, by: str, where_kind: str = "any", **kwargs: Any) -> tuple[Person, str, str]:
@@ -511,26 +475,32 @@ def sample_object_ref(d: Draft, mode: str) -> tuple[ArenaObject, str, str]:
     return (spec, *object_word(d, spec, mode))
 
 
+def place_named(d: Draft, spec: ArenaObject, mode: str, room_scope: bool = False,
+                exclude_sources: Sequence[str] = (), suffix: str = "") -> tuple[str, str]:
+    """Put an object of `spec` where it is kept (`source_for`), or anywhere in that place's room with
+    `room_scope`; words `object` (see `object_word`) and `source` or `room`, each with `suffix` appended.
+    Returns (where, reference)."""
+    ref, phrase = object_word(d, spec, mode)
+    source = d.source_for(spec, exclude_sources)
+    where = d.room_of(source) if room_scope else source
+    d.put(spec, where)
+    d.set("object" + suffix, ref, phrase)
+    d.set(("room" if room_scope else "source") + suffix, where)
+    return where, ref
+
+
 def fetch_named(d: Draft, mode: str = "name", exclude_sources: Sequence[str] = ()) -> tuple[str, str]:
     """An object on a placement, fetched: words `object` ("the coke"/"a drink") and `source`.
 
     Returns (variable, goal reference).
     """
-    spec, ref, phrase = sample_object_ref(d, mode)
-    source = d.source_for(spec, exclude_sources)
-    d.put(spec, source)
-    d.set("object", ref, phrase)
-    d.set("source", source)
+    source, ref = place_named(d, d.object_spec(), mode, exclude_sources=exclude_sources)
     return d.fetch(source, ref), ref
 
 
 def fetch_from_room(d: Draft, mode: str = "name") -> tuple[str, str]:
     """An object somewhere in a room, searched and fetched there (words `object`, `room`)."""
-    spec, ref, phrase = sample_object_ref(d, mode)
-    room = d.arena.location(d.source_for(spec)).room
-    d.put(spec, room)
-    d.set("object", ref, phrase)
-    d.set("room", room)
+    room, ref = place_named(d, d.object_spec(), mode, room_scope=True)
     return d.fetch(room, ref), ref
 
 
@@ -686,6 +656,20 @@ def robot_at(d: Draft, where: str) -> None:
     d.goal(RobotAt(location=where))
 
 
+def go_and_stay(d: Draft, key: str, where: str) -> None:
+    """"... and go to the kitchen": slot/word `key`, a move, and the robot ends there."""
+    d.set(key, where)
+    d.add(steps.go(where))
+    robot_at(d, where)
+
+
+def come_back_to_operator(d: Draft) -> None:
+    """"... and come back to me": the operator stands at the robot's start (slot `back`)."""
+    d.slots["back"] = OPERATOR
+    d.add(steps.go(OPERATOR))
+    robot_at(d, d.arena.start)
+
+
 def describe_and_tell(d: Draft, person: Person, var: str, attribute: str) -> None:
     """Describe one attribute of a found person and tell it to the operator."""
     steps_, info = steps.describe_person(d.vars, var, attribute)
@@ -732,12 +716,8 @@ def count_people(d: Draft, desc_share: float = 0.8) -> None:
 
 def find_object_in(d: Draft, room_scope: bool, mode: str | None = None) -> None:
     """"find the coke in the kitchen" / "find a drink on the counter": words `object`, `room`/`source`."""
-    spec, ref, phrase = sample_object_ref(d, mode or d.rng.choice(["name", "category"]))
-    source = d.source_for(spec)
-    where = d.room_of(source) if room_scope else source
-    d.put(spec, where)
-    d.set("object", ref, phrase)
-    d.set("room" if room_scope else "source", where)
+    mode = mode or d.rng.choice(["name", "category"])
+    where, ref = place_named(d, d.object_spec(), mode, room_scope)
     d.find_object(where, ref)
     found_object(d, ref)
 
@@ -751,19 +731,27 @@ def party_category(d: Draft) -> str:
 def fetch_party_object(d: Draft) -> tuple[str, str]:
     """A drink/snack/... on a placement, fetched; words `object` (name or category) and `source`."""
     spec = d.object_spec(party_category(d))
-    ref, phrase = object_word(d, spec, d.rng.choice(["name", "category"]))
-    source = d.source_for(spec)
-    d.put(spec, source)
-    d.set("object", ref, phrase)
-    d.set("source", source)
+    source, ref = place_named(d, spec, d.rng.choice(["name", "category"]))
     return d.fetch(source, ref), ref
 
 
-def move_two(d: Draft, first: ArenaObject, second: ArenaObject) -> None:
-    """"put the fork and the spoon from the table on the counter": two fetch-and-place rounds (one hand).
+def pick_and_deliver(d: Draft, var: str, target: WorldObject, to_placement: bool) -> None:
+    """Pick up a found object, then put it on another placement (word `destination`) or bring it to the operator."""
+    d.add([a("pick", object=var)])
+    if to_placement:
+        d.place_elsewhere(var, target.id, exclude=[target.location])
+    else:
+        d.deliver_to_operator(var, target.id)
+
+
+def move_two(d: Draft, party: bool = False) -> None:
+    """"put the fork and the spoon from the table on the counter": two different objects (of a party
+    category with `party`), two fetch-and-place rounds (one hand).
 
     Words `object`, `object2`, `source`, `destination`.
     """
+    first = d.object_spec(party_category(d) if party else None)
+    second = d.object_spec(party_category(d) if party else None, exclude=[first.name])
     source = d.source_for(first)
     destination = d.placement(exclude=[source])
     d.set("source", source)

@@ -4,7 +4,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
-from voiceplan.io import atomic_path
+from voiceplan.reporting.figures import save_png
 
 LABELS = {"sr": "success rate (SR)", "ec": "execution rate (EC)", "empty": "empty plans",
           "sr_or_empty": "SR or empty"}
@@ -32,9 +32,4 @@ def wer_curves(rows: Sequence[Mapping[str, float | str]], path: str | Path, titl
     axes[0][0].set_ylabel("rate")
     axes[0][-1].legend(loc="best", fontsize=8)
     fig.suptitle(title)
-    fig.tight_layout()
-    target = Path(path)
-    with atomic_path(target) as tmp:
-        fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
-    plt.close(fig)
-    return target
+    return save_png(fig, path)

@@ -20,10 +20,16 @@ def bar_chart(values: Mapping[str, float], path: str | Path, title: str, xlabel:
     ax.set_title(title)
     ax.set_xlabel(xlabel)
     ax.margins(x=0.12)
+    return save_png(fig, path)
+
+
+def save_png(fig: "matplotlib.figure.Figure", path: str | Path) -> Path:
+    """Write `fig` atomically and close it; no timestamp metadata, so reruns give identical bytes."""
+    import matplotlib.pyplot as plt
+
     fig.tight_layout()
     target = Path(path)
     with atomic_path(target) as tmp:
-        # metadata without a timestamp keeps the PNG byte-identical across reruns
         fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
     plt.close(fig)
     return target
