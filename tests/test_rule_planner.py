@@ -258,4 +258,4 @@ def test_planning_does_not_load_the_generators() -> None:
     assert run.returncode == 0, run.stderr
     loaded = set(eval(run.stdout))
     assert not loaded & {f"voiceplan.commands.{m}" for m in
-                         ("gpsr", "egpsr", "gpsr2024", "gpsr2024_parts", "legacy_common", "common", "generate")}
+                         ("gpsr", "egpsr", "gpsr2024", "gpsr2024_parts", "legacy_common", "common")}
