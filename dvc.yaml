@@ -24,7 +24,6 @@ stages:
       - src/voiceplan/arenas
       - src/voiceplan/plans
       - src/voiceplan/world
-      - src/voiceplan/sim
     params:
       - seed
       - arenas

@@ -1,4 +1,4 @@
-"""Stage `convert_alfred`: real ALFRED trajectories -> examples, each checked executable."""
+"""Stage `convert_alfred`: real ALFRED trajectories -> examples (executability: `check_ground_truth`)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -8,7 +8,6 @@ from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.alfred import AlfredSourceError, convert_split, dataset_split, locate_alfred, locate_layouts
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.pipeline.checks import executable_check
 from voiceplan.pipeline.stage import StageError
 from voiceplan.tracking import tracked_run
 
@@ -26,7 +25,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     with tracked_run("convert_alfred", params, cfg) as run_log:
         for split in spec.splits:
             examples, report = convert_split(root, split, layouts, spec.annotations, float(spec.map_omit_share),
-                                             int(cfg.seed), limit=spec.max_per_split, check=executable_check)
+                                             int(cfg.seed), limit=spec.max_per_split)
             name = dataset_split(split)
             write_jsonl(Path(spec.out_dir) / f"{name}.jsonl", (e.to_record() for e in examples))
             reports[name] = report

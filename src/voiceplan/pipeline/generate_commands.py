@@ -1,4 +1,4 @@
-"""Stage `generate_commands`: every generated split, checked executable in the simulator."""
+"""Stage `generate_commands`: every generated split (executability is checked by `check_ground_truth`)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -10,7 +10,6 @@ from voiceplan.arenas.model import load_arena
 from voiceplan.commands.generate import generate_split
 from voiceplan.commands.legacy_common import nearest_in_map_check
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.pipeline.checks import executable_check
 from voiceplan.tracking import tracked_run
 
 
@@ -23,10 +22,10 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     with tracked_run("generate_commands", params, cfg) as run_log:
         for split, split_spec in spec.splits.items():
             arena = load_arena(cfg.arenas[split_spec.arena])
-            map_check = nearest_in_map_check(arena)
+            # Executability is the simulator's verdict, given once by the check_ground_truth stage.
             examples, report = generate_split(split_spec.family, arena, int(split_spec.size), int(cfg.seed),
                                               split, float(spec.map_omit_share),
-                                              check=lambda e: map_check(e) or executable_check(e))
+                                              check=nearest_in_map_check(arena))
             path = out_dir / f"{split}.jsonl"
             write_jsonl(path, (e.to_record() for e in examples))
             reports[split] = report
