@@ -870,8 +870,11 @@ noise:
     - gpsr2024_unseen
     sample_size: 10
     model: base
-    diverse: true
+    diverse: false
+    diversity_penalty: 1.0
+    beams_per_group: 1
     snr_db: null
+    noise_kind: white
     out_dir: data/spoken
     workdir: data/spoken/wav
 model:

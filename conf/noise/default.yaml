@@ -25,7 +25,10 @@ spoken:                    # real speech: espeak-ng synthesis -> Whisper (faster
   splits: ${noise.eval_splits}
   sample_size: ${profile.sizes.spoken_per_split}   # commands sampled per split
   model: base              # tiny.en | base (packaged wheels) | a local CTranslate2 dir | a hub id
-  diverse: true            # the paper's diverse beam search (else plain beam search, 4 best)
-  snr_db: null             # null: clean synthesis; a number: white noise at that SNR
+  diverse: false           # true: the paper's diverse beam search (our implementation, ~5x slower on CPU)
+  diversity_penalty: 1.0   # Hamming penalty between beam groups (diverse only)
+  beams_per_group: 1
+  snr_db: null             # null: clean synthesis; a number: added noise at that SNR (dB)
+  noise_kind: white        # white | pink
   out_dir: ${paths.data}/spoken
   workdir: ${paths.data}/spoken/wav

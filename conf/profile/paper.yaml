@@ -10,3 +10,6 @@ profile:
     alfred_max_per_split: null
     catastrophic_train: 689
     spoken_per_split: 200
+noise:
+  spoken:
+    diverse: true           # as in the paper (Vijayakumar et al. diverse beam search)

@@ -26,6 +26,8 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                      cfg) as run_log:
         try:
             recognizer = Recognizer(spec.model, diverse=bool(spec.diverse),
+                                    diversity_penalty=float(spec.diversity_penalty),
+                                    beams_per_group=int(spec.beams_per_group),
                                     num_hypotheses=int(cfg.noise.n_hypotheses))
         except SpeechError as exc:
             raise StageError(str(exc)) from None
@@ -33,7 +35,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
             examples = load_examples(dataset_path(cfg, split))
             spoken, split_metrics = transcribe_sample(examples, int(spec.sample_size), int(cfg.seed),
                                                       Path(spec.workdir) / split, recognizer,
-                                                      snr_db=spec.snr_db)
+                                                      snr_db=spec.snr_db, noise=spec.noise_kind)
             write_jsonl(Path(spec.out_dir) / f"{split}.jsonl", (e.to_record() for e in spoken))
             # timings vary run to run: MLflow gets them, the committed metrics file only what is reproducible
             run_log.metrics_from({k: v for k, v in split_metrics.items() if "seconds" in k}, f"{split}.")
