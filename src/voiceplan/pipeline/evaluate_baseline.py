@@ -56,7 +56,9 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         write_json(reports / "plots" / "baseline_wer.json", rows)
         write_json(reports / "tables" / "baseline_by_task_type.json", {s: m["by_task_type"] for s, m in clean.items()})
         figure = wer_curves(rows, reports / "figures" / "baseline_wer.png",
-                            title="Rule-based baseline under simulated ASR errors")
+                            title="Rule-based baseline under simulated ASR errors",
+                            note="At WER 1.0 every transcript is garbled and the expected plan is empty: "
+                                 "SR there counts correct refusals.")
         run_log.metrics_from({s: {k: v for k, v in m.items() if k != "by_task_type"} for s, m in clean.items()})
         run_log.metrics_from(sweep, "wer.")
         run_log.artifact(figure)

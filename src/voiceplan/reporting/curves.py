@@ -11,7 +11,7 @@ LABELS = {"sr": "success rate (SR)", "ec": "execution rate (EC)", "empty": "empt
 
 
 def wer_curves(rows: Sequence[Mapping[str, float | str]], path: str | Path, title: str,
-               metrics: Sequence[str] = ("sr", "ec", "empty", "sr_or_empty")) -> Path:
+               metrics: Sequence[str] = ("sr", "ec", "empty", "sr_or_empty"), note: str | None = None) -> Path:
     """One panel per split; `rows` hold `split`, `wer` and the metrics."""
     import matplotlib
 
@@ -32,4 +32,7 @@ def wer_curves(rows: Sequence[Mapping[str, float | str]], path: str | Path, titl
     axes[0][0].set_ylabel("rate")
     axes[0][-1].legend(loc="best", fontsize=8)
     fig.suptitle(title)
+    if note:
+        fig.text(0.5, 0.005, note, ha="center", va="bottom", fontsize=8, style="italic")
+        fig.subplots_adjust(bottom=0.2)
     return save_png(fig, path)

@@ -27,7 +27,7 @@ def save_png(fig: "matplotlib.figure.Figure", path: str | Path) -> Path:
     """Write `fig` atomically and close it; no timestamp metadata, so reruns give identical bytes."""
     import matplotlib.pyplot as plt
 
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.05 if fig.texts else 0, 1, 1))
     target = Path(path)
     with atomic_path(target) as tmp:
         fig.savefig(tmp, format="png", dpi=110, metadata={"Software": None})
