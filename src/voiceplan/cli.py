@@ -29,7 +29,7 @@ def build_parser() -> argparse.ArgumentParser:
         description="Turn robot voice-command transcripts into executable action plans, and evaluate them.",
     )
     parser.add_argument("-v", "--verbose", action="store_true", help="log more detail")
-    sub = parser.add_subparsers(dest="command", metavar="COMMAND")
+    sub = parser.add_subparsers(dest="subcommand", metavar="COMMAND")
     for name in SUBCOMMAND_MODULES:
         try:
             module = importlib.import_module(name)
@@ -51,7 +51,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return int(args.func(args) or 0)
     except (UserError, FileNotFoundError, ValueError) as exc:
-        print(f"voiceplan {args.command}: error: {exc}", file=sys.stderr)
+        print(f"voiceplan {args.subcommand}: error: {exc}", file=sys.stderr)
         return 2
 
 
