@@ -65,6 +65,8 @@ stages:
           cache: false
       - reports/figures/datasets.png:
           cache: false
+      - reports/tables/datasets.md:
+          cache: false
 
   check_ground_truth:
     cmd: python stages/check_ground_truth.py --from-params
@@ -124,6 +126,8 @@ stages:
           cache: false
     outs:
       - reports/tables/baseline_by_task_type.json:
+          cache: false
+      - reports/tables/baseline.md:
           cache: false
       - reports/plots/baseline_wer.json:
           cache: false

@@ -12,6 +12,7 @@ from voiceplan.io import write_json
 from voiceplan.pipeline.datasets import dataset_path, load_examples, noisy_path, split_arena
 from voiceplan.planners import get_planner
 from voiceplan.reporting.curves import wer_curves
+from voiceplan.reporting.tables import markdown_table, write_markdown
 from voiceplan.tracking import tracked_run
 
 REPORTED = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
@@ -55,6 +56,15 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         write_json(reports / "metrics" / "baseline_wer.json", sweep)
         write_json(reports / "plots" / "baseline_wer.json", rows)
         write_json(reports / "tables" / "baseline_by_task_type.json", {s: m["by_task_type"] for s, m in clean.items()})
+        columns = [c for c in REPORTED if c != "invalid"]
+        write_markdown(reports / "tables" / "baseline.md", "Rule-based baseline", [
+            ("Clean commands", markdown_table(clean, columns)),
+            *((f"{split} under simulated ASR errors", markdown_table(levels, columns, first="WER"))
+              for split, levels in sweep.items()),
+            ("Spoken sample (espeak-ng + Whisper)", markdown_table(spoken, columns)),
+            *((f"{split} by task type", markdown_table(m["by_task_type"], columns, first="task type"))
+              for split, m in clean.items() if not split.startswith("alfred")),
+        ])
         figure = wer_curves(rows, reports / "figures" / "baseline_wer.png",
                             title="Rule-based baseline under simulated ASR errors",
                             note="At WER 1.0 every transcript is garbled and the expected plan is empty: "

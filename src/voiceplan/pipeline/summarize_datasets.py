@@ -8,6 +8,7 @@ from omegaconf import DictConfig
 
 from voiceplan.io import read_json, write_json
 from voiceplan.reporting.figures import bar_chart
+from voiceplan.reporting.tables import markdown_table, write_markdown
 from voiceplan.tracking import tracked_run
 
 # Table I's row order.
@@ -27,6 +28,15 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                    [{"split": s, "examples": n} for s, n in counts.items()])
         figure = bar_chart(counts, reports / "figures" / "datasets.png",
                            title=f"Examples per split (profile {cfg.profile.name})", xlabel="examples")
+        kinds = {f"{split}: {kind}": {"examples": n} for split, r in commands.items()
+                 for kind, n in r["by_task_type"].items()}
+        dropped = {f"{split}: {why}": {"dropped": n} for split, r in {**commands, **alfred}.items()
+                   for why, n in r["dropped"].items()}
+        write_markdown(reports / "tables" / "datasets.md", f"Datasets (profile {cfg.profile.name})", [
+            ("Examples per split", markdown_table({s: {"examples": n} for s, n in counts.items()}, ["examples"])),
+            ("Generated commands per task type", markdown_table(kinds, ["examples"], first="split: task type")),
+            ("Dropped while generating / converting", markdown_table(dropped, ["dropped"], first="split: reason")),
+        ])
         run_log.metrics_from(counts, "examples.")
         run_log.artifact(figure)
     return counts
