@@ -9,6 +9,8 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict
 
+from voiceplan.world.state import Location
+
 
 class ArenaLocation(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -85,6 +87,12 @@ class Arena(BaseModel):
 
     def locations_in(self, room: str) -> list[ArenaLocation]:
         return [loc for loc in self.locations if loc.room == room]
+
+    def world_locations(self, closed_doors: frozenset[str] | set[str] = frozenset()) -> list[Location]:
+        """The arena's locations as a world state holds them (doors open unless listed as closed)."""
+        return [Location(name=loc.name, room=loc.room, placement=loc.placement, x=loc.x, y=loc.y, door=loc.door,
+                         openable=loc.door, is_open=loc.name not in closed_doors)
+                for loc in self.locations]
 
 
 def conf_dir() -> Path:

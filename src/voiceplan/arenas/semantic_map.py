@@ -5,7 +5,7 @@ import math
 import random
 from typing import TYPE_CHECKING, Any
 
-from voiceplan.world.state import WorldState
+from voiceplan.world.state import WorldObject, WorldState
 
 if TYPE_CHECKING:
     from voiceplan.arenas.model import Arena
@@ -54,10 +54,11 @@ def arena_semantic_map(arena: "Arena") -> dict[str, Any]:
 
     Used when a plan is requested for an arena without a particular world state (`voiceplan plan --env`).
     """
-    from voiceplan.commands.builder import WorldBuilder
-
-    builder = WorldBuilder(arena, random.Random(0))
+    objects = []
     for obj in arena.objects:
-        if arena.category(obj.category).default_location:
-            builder.add_object(obj.name)
-    return semantic_map(builder.build())
+        where = arena.category(obj.category).default_location
+        if where:
+            objects.append(WorldObject(id=obj.name, name=obj.name, category=obj.category, location=where))
+    world = WorldState(arena=arena.name, rooms=list(arena.rooms), locations=arena.world_locations(),
+                       objects=objects, robot_location=arena.start, operator_location=arena.start)
+    return semantic_map(world)

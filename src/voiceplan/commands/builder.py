@@ -11,7 +11,7 @@ from collections.abc import Callable
 
 from voiceplan.arenas.model import Arena, ArenaObject
 from voiceplan.commands.vocabulary import vocabulary
-from voiceplan.world.state import Location, Person, WorldObject, WorldState
+from voiceplan.world.state import Person, WorldObject, WorldState
 
 
 class NotExecutable(Exception):
@@ -116,11 +116,7 @@ class WorldBuilder:
                 self.people.pop()
 
     def build(self) -> WorldState:
-        locations = [
-            Location(name=loc.name, room=loc.room, placement=loc.placement, x=loc.x, y=loc.y,
-                     door=loc.door, openable=loc.door, is_open=loc.name not in self._closed_doors)
-            for loc in self.arena.locations
-        ]
-        return WorldState(arena=self.arena.name, rooms=list(self.arena.rooms), locations=locations,
+        return WorldState(arena=self.arena.name, rooms=list(self.arena.rooms),
+                          locations=self.arena.world_locations(self._closed_doors),
                           objects=list(self.objects), people=list(self.people),
                           robot_location=self.start, operator_location=self.start)

@@ -10,7 +10,7 @@ from omegaconf import DictConfig
 from voiceplan.evaluation import evaluate_planner
 from voiceplan.io import write_json
 from voiceplan.pipeline.datasets import dataset_path, load_examples, noisy_path, split_arena
-from voiceplan.planners import get_planner
+from voiceplan.planners import Planner, get_planner
 from voiceplan.reporting.curves import wer_curves
 from voiceplan.reporting.tables import markdown_table, write_markdown
 from voiceplan.tracking import tracked_run
@@ -30,13 +30,21 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     rows: list[dict[str, Any]] = []
     params = {"planner": "rule", "eval.splits": list(cfg.eval.splits), "noise.wer_levels": list(cfg.noise.wer_levels),
               "noise.eval_splits": list(cfg.noise.eval_splits)}
+    planners: dict[str, Planner] = {}
+
+    def planner_for(split: str) -> Planner:
+        # one planner per split: its arena is loaded and its lexicon cache warmed once
+        if split not in planners:
+            planners[split] = get_planner("rule", split_arena(cfg, split))
+        return planners[split]
+
     with tracked_run("evaluate_baseline", params, cfg) as run_log:
         for split in cfg.eval.splits:
-            planner = get_planner("rule", split_arena(cfg, split))
+            planner = planner_for(split)
             _, metrics = evaluate_planner(planner, load_examples(dataset_path(cfg, split)), desc=f"rule {split}")
             clean[split] = {**_summary(metrics), "by_task_type": metrics.get("by_task_type", {})}
         for split in cfg.noise.eval_splits:
-            planner = get_planner("rule", split_arena(cfg, split))
+            planner = planner_for(split)
             sweep[split] = {}
             for level in cfg.noise.wer_levels:
                 examples = load_examples(noisy_path(cfg, split, float(level)))
@@ -45,7 +53,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                 rows.append({"split": split, "wer": float(level), **_summary(metrics)})
         spoken: dict[str, Any] = {}
         for split in cfg.noise.spoken.splits:
-            planner = get_planner("rule", split_arena(cfg, split))
+            planner = planner_for(split)
             examples = load_examples(Path(cfg.noise.spoken.out_dir) / f"{split}.jsonl")
             _, metrics = evaluate_planner(planner, examples, desc=f"rule {split} spoken")
             spoken[split] = _summary(metrics)
