@@ -501,7 +501,7 @@ def test_gender_word_as_person_reference(world):
 
 
 def test_execute_accepts_plan_json(world):
-    from voiceplan.sim import PlanError
+    from voiceplan.plans import PlanError
 
     assert execute('{"actions": [{"action": "move_to", "destination": "table"}]}', world).state.robot == "table"
     with pytest.raises(PlanError, match="not JSON"):

@@ -6,11 +6,11 @@ template variant (one plan shape) and builds world, plan and goals with the reci
 from __future__ import annotations
 
 from voiceplan.commands import legacy_common as lc
-from voiceplan.commands import steps
+from voiceplan.plans import steps
 from voiceplan.commands.builder import NotExecutable
 from voiceplan.commands.common import person_spots
 from voiceplan.commands.registry import Sample, TaskContext, task
-from voiceplan.commands.steps import a
+from voiceplan.plans.steps import a
 from voiceplan.commands.vocabulary import vocabulary
 from voiceplan.world.goals import IsClosed, IsOpen, Told
 

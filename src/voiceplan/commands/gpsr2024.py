@@ -3,7 +3,7 @@
 Each task kind samples its slots, places what the plan needs in the world (distractors keep every
 reference unique), and renders one of its templates. TEMPLATES is the whole task grammar; follow-ups
 ("... then guide them to the kitchen") and person/object phrases are in gpsr2024_parts. Plans follow
-docs/actions.md "Plan conventions" through the helpers of voiceplan.commands.steps.
+docs/actions.md "Plan conventions" through the helpers of voiceplan.plans.steps.
 """
 from __future__ import annotations
 
@@ -15,7 +15,7 @@ from voiceplan.commands.gpsr2024_parts import (
 )
 from voiceplan.commands.gpsr2024_parts import template_count as _followup_template_count
 from voiceplan.commands.registry import Sample, TaskContext, task
-from voiceplan.commands.steps import (
+from voiceplan.plans.steps import (
     a, count_at, deliver_to_operator, describe_person, fetch, find_object, find_person, mention,
     say_to, tell_operator,
 )

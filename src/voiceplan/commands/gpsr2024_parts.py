@@ -21,7 +21,7 @@ from voiceplan.commands.common import (
     room_of, unused_name,
 )
 from voiceplan.commands.registry import Sample, TaskContext
-from voiceplan.commands.steps import (
+from voiceplan.plans.steps import (
     Vars, a, deliver_to_operator, find_person, go, say_to,
 )
 from voiceplan.commands.vocabulary import vocabulary

@@ -34,14 +34,14 @@ from dataclasses import dataclass
 from typing import Any
 
 from voiceplan.arenas.model import Arena, ArenaObject
-from voiceplan.commands import steps
+from voiceplan.plans import steps
 from voiceplan.commands.builder import NotExecutable
 from voiceplan.commands.common import (
     article, destinations, in_scope, metric, object_matches, person_rooms, person_spots, place_phrase,
     placements_in, room_of, spec_matches, unused_name,
 )
 from voiceplan.commands.registry import Sample, TaskContext
-from voiceplan.commands.steps import Vars, a
+from voiceplan.plans.steps import Vars, a
 from voiceplan.commands.vocabulary import vocabulary
 from voiceplan.datasets.example import Example
 from voiceplan.plans.schema import OPERATOR, Action, Plan

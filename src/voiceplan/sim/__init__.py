@@ -14,14 +14,15 @@ from voiceplan.sim.files import simulate_files
 from voiceplan.sim.goals import GoalResult, check_goals
 from voiceplan.sim.metrics import (
     METRICS,
-    PlanError,
     Score,
     aggregate,
     evaluate,
-    parse_plan,
     score,
 )
 from voiceplan.sim.refs import WorldError
+
+# re-exported for callers that score model output; the plan owns them (voiceplan.plans)
+from voiceplan.plans.parse import PlanError, parse_plan  # noqa: E402
 
 __all__ = [
     "METRICS", "CompiledWorld", "Execution", "Executor", "FinalState", "GoalResult", "PlanError", "Score", "Step",

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
 
+from voiceplan.plans.parse import parse_plan
 from voiceplan.plans.schema import FIELDS, OPERATOR, Action, Plan
 from voiceplan.sim.compile import CompiledWorld, WorldCache
 from voiceplan.sim.net import EMPTY, FACT_PLACES, PLACES, ActionNet, MultiSet, Substitution, build_action_net
@@ -587,10 +588,8 @@ def execute(plan: Plan | dict[str, Any] | str, world: WorldState | CompiledWorld
             executor: Executor | None = None) -> Execution:
     """Run `plan` (a Plan, or its dict / JSON text) in `world`; execution stops at the first step not enabled.
 
-    Raises `voiceplan.sim.PlanError` when `plan` is not a plan (use `score` to get that as a metric).
+    Raises `voiceplan.plans.PlanError` when `plan` is not a plan (use `score` to get that as a metric).
     """
     if not isinstance(plan, Plan):
-        from voiceplan.sim.metrics import parse_plan
-
         plan = parse_plan(plan)
     return (executor or default_executor()).run(plan, world)

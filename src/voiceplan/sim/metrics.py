@@ -10,68 +10,21 @@ any other plan scores 0 everywhere.
 """
 from __future__ import annotations
 
-import json
 from collections import defaultdict
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, field
-from functools import lru_cache
 from typing import Any
 
-from jsonschema import Draft202012Validator
-from pydantic import ValidationError
 from tqdm import tqdm
 
 from voiceplan.datasets.example import Example
-from voiceplan.plans.schema import Plan, plan_json_schema
+from voiceplan.plans.parse import PlanError, PlanLike, parse_plan
+from voiceplan.plans.schema import Plan
 from voiceplan.sim.executor import Executor, default_executor
 from voiceplan.sim.goals import GoalResult, check_goals
 from voiceplan.sim.refs import WorldError
 
 METRICS: tuple[str, ...] = ("action_success", "ec", "sr", "gc", "empty", "invalid", "sr_or_empty")
-PlanLike = Plan | Mapping[str, Any] | str | None
-
-
-class PlanError(ValueError):
-    """The model's output is not a plan; the message says why."""
-
-
-def _schema_error(exc: ValidationError) -> str:
-    errors = exc.errors()
-    first = errors[0]
-    where = ".".join(str(p) for p in first["loc"]) or "plan"
-    more = f" (+{len(errors) - 1} more)" if len(errors) > 1 else ""
-    return f"violates the plan schema: {where}: {first['msg']}{more}"
-
-
-def parse_plan(plan_like: PlanLike) -> Plan:
-    """A Plan from a Plan, a dict, or a model's raw JSON text; PlanError says what is wrong."""
-    if isinstance(plan_like, Plan):
-        return plan_like
-    if plan_like is None:
-        raise PlanError("no plan")
-    if isinstance(plan_like, (str, bytes)):
-        try:
-            plan_like = json.loads(plan_like)
-        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
-            raise PlanError(f"not JSON: {exc}") from None
-    if not isinstance(plan_like, Mapping):
-        raise PlanError(f"violates the plan schema: expected an object with 'actions', got {type(plan_like).__name__}")
-    try:
-        plan = Plan.model_validate(dict(plan_like))
-    except ValidationError as exc:
-        raise PlanError(_schema_error(exc)) from None
-    # the JSON schema (the decoding grammar's source) is stricter than the model: e.g. no null fields
-    error = next(iter(_validator().iter_errors(dict(plan_like))), None)
-    if error is not None:
-        where = ".".join(str(p) for p in error.absolute_path) or "plan"
-        raise PlanError(f"violates the plan schema: {where}: {error.message}")
-    return plan
-
-
-@lru_cache(maxsize=1)
-def _validator() -> Draft202012Validator:
-    return Draft202012Validator(plan_json_schema())
-
 
 @dataclass
 class Score:

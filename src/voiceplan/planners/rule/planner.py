@@ -1,5 +1,5 @@
 """Task frame -> plan: each clause kind becomes plan steps through the shared fragments of
-`voiceplan.commands.steps`, so plans follow docs/actions.md "Plan conventions" like the ground truth.
+`voiceplan.plans.steps`, so plans follow docs/actions.md "Plan conventions" like the ground truth.
 
 Clauses are read in order with a little discourse state, as a person would: "go to the kitchen" is a
 pending move that the next clause needing a place takes over ("... then find the cola" looks for it in
@@ -14,8 +14,8 @@ from dataclasses import dataclass
 from typing import Any
 
 from voiceplan.arenas.model import Arena
-from voiceplan.commands import steps
-from voiceplan.commands.steps import Vars, a
+from voiceplan.plans import steps
+from voiceplan.plans.steps import Vars, a
 from voiceplan.planners.rule.mapview import MapView
 from voiceplan.planners.rule.parser import Frame
 from voiceplan.plans.schema import OPERATOR, Action
