@@ -12,7 +12,7 @@ import pytest
 from voiceplan.arenas.model import Arena, load_arena
 from voiceplan.commands import generate_split, task_kinds
 from voiceplan.commands.gpsr2024 import template_count
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.datasets.example import Example
 from voiceplan.plans.schema import OPERATOR, Plan
 from voiceplan.world.goals import GOALS

@@ -15,7 +15,7 @@ from voiceplan.commands import NotExecutable, TaskContext, WorldBuilder, egpsr, 
 from voiceplan.commands import legacy_common as lc
 from voiceplan.commands.common import count_templates, object_matches
 from voiceplan.commands.registry import REGISTRY
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR, Plan, plan_json_schema
 from voiceplan.world.goals import GOALS
 

@@ -20,7 +20,7 @@ from voiceplan.planners.rule.lexicon import build_lexicon
 from voiceplan.planners.rule.mapview import read_map
 from voiceplan.planners.rule.normalise import normalise
 from voiceplan.planners.rule.parser import default_grammar, grammar_spec
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.sim import score
 
 # (family, arena) of every generated split of the pipeline
@@ -246,16 +246,19 @@ def test_unknown_option_is_an_error() -> None:
         RulePlanner(arena("robocup2024"), beam=3)
 
 
-def test_planning_does_not_load_the_generators() -> None:
-    """The parser reads the command language, not the generators' templates or records."""
+def test_planning_loads_neither_the_generators_nor_the_simulator() -> None:
+    """The parser reads the command language (voiceplan.language), not the generators' templates or
+    records, and plans without the simulator that judges it: in a fresh interpreter, importing the rule
+    planner, building one and planning a command loads no `voiceplan.commands*` or `voiceplan.sim*` module."""
     import subprocess
     import sys
 
-    code = ("import sys; from voiceplan.arenas import load_arena; from voiceplan.planners.rule import RulePlanner; "
-            "RulePlanner(load_arena('gpsr2018')).plan(['bring me a coke from the counter'], None); "
-            "print(sorted(m for m in sys.modules if m.startswith('voiceplan.commands.')))")
+    code = ("import sys; from voiceplan.arenas import load_arena; "
+            "from voiceplan.arenas.semantic_map import arena_semantic_map; "
+            "from voiceplan.planners.rule import RulePlanner; arena = load_arena('gpsr2018'); "
+            "result = RulePlanner(arena).plan(['bring me a coke from the counter'], arena_semantic_map(arena)); "
+            "assert result.actions, result.reason; "
+            "print(sorted(m for m in sys.modules if m.startswith(('voiceplan.commands', 'voiceplan.sim'))))")
     run = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert run.returncode == 0, run.stderr
-    loaded = set(eval(run.stdout))
-    assert not loaded & {f"voiceplan.commands.{m}" for m in
-                         ("gpsr", "egpsr", "gpsr2024", "gpsr2024_parts", "legacy_common", "common")}
+    assert eval(run.stdout) == []

@@ -10,7 +10,7 @@ import random
 from collections.abc import Callable
 
 from voiceplan.arenas.model import Arena, ArenaObject
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.world.state import Person, WorldObject, WorldState
 
 

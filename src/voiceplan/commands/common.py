@@ -11,7 +11,8 @@ from collections.abc import Mapping, Sequence
 
 from voiceplan.arenas.model import Arena, ArenaLocation, ArenaObject
 from voiceplan.commands.builder import WorldBuilder
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.refs import refers_to_object
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.world.state import WorldObject
 
 
@@ -35,11 +36,8 @@ def count_templates(table: Mapping[str, Mapping[str, Sequence[str]]]) -> int:
 # --- matching (docs/actions.md, "Resolving references") ---------------------------------------------
 
 def spec_matches(arena: Arena, spec: ArenaObject | WorldObject, ref: str) -> bool:
-    """Whether an object of this kind matches `ref`: its name, its category (plural or singular), or `object`."""
-    if ref in (spec.name, "object"):
-        return True
-    cat = arena.category(spec.category)
-    return ref in (cat.name, cat.singular)
+    """Whether an object of this kind matches `ref` (`voiceplan.language.refers_to_object`)."""
+    return refers_to_object(ref, spec.name, arena.category(spec.category))
 
 
 def object_matches(arena: Arena, obj: WorldObject, ref: str) -> bool:

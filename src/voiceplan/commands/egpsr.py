@@ -11,7 +11,7 @@ from voiceplan.commands.builder import NotExecutable
 from voiceplan.commands.common import person_spots
 from voiceplan.commands.registry import Sample, TaskContext, task
 from voiceplan.plans.steps import a
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.world.goals import IsClosed, IsOpen, Told
 
 TEMPLATES: dict[str, dict[str, list[str]]] = {

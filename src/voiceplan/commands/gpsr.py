@@ -8,7 +8,7 @@ from __future__ import annotations
 
 from voiceplan.commands import legacy_common as lc
 from voiceplan.commands.registry import Sample, TaskContext, task
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR
 
 TEMPLATES: dict[str, dict[str, list[str]]] = {

@@ -19,7 +19,7 @@ from voiceplan.plans.steps import (
     a, count_at, deliver_to_operator, describe_person, fetch, find_object, find_person, mention,
     say_to, tell_operator,
 )
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR
 from voiceplan.world.goals import (
     Answered, FoundObject, FoundPerson, Followed, Guided, Holding, Told,

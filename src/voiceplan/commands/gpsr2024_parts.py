@@ -24,7 +24,8 @@ from voiceplan.commands.registry import Sample, TaskContext
 from voiceplan.plans.steps import (
     Vars, a, deliver_to_operator, find_person, go, say_to,
 )
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.refs import person_matches
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR, Action, Plan
 from voiceplan.world.goals import Answered, Followed, Goal, Guided, Holding, ObjectAt, Told
 from voiceplan.world.state import Person, WorldObject, WorldState
@@ -72,15 +73,8 @@ class Who:
         return self.value if self.kind in ("gesture", "pose", "clothing") else None
 
     def matches(self, p: Person) -> bool:
-        if self.kind == "name":
-            return p.name == self.value
-        if self.kind == "gesture":
-            return p.gesture == self.value
-        if self.kind == "pose":
-            return p.pose == self.value
-        if self.kind == "clothing":
-            return f"{p.color} {p.garment}" == self.value
-        return True
+        """Whether this description picks out `p` (`voiceplan.language.person_matches`)."""
+        return person_matches(p, self.person, self.info)
 
     def attributes(self) -> dict[str, str]:
         """Keyword arguments for WorldBuilder.add_person that make the person match."""

@@ -42,8 +42,9 @@ from voiceplan.commands.common import (
 )
 from voiceplan.commands.registry import Sample, TaskContext
 from voiceplan.plans.steps import Vars, a
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.datasets.example import Example
+from voiceplan.language.refs import person_matches
 from voiceplan.plans.schema import OPERATOR, Action, Plan
 from voiceplan.world.goals import (
     Answered,
@@ -62,9 +63,6 @@ from voiceplan.world.state import Person, WorldObject
 
 Templates = Mapping[str, Sequence[str]]
 _FIELD = re.compile(r"\{(\w+)\}")
-# docs/actions.md: the gender words a `person_info` may use.
-GENDER_WORDS = {"man": "male", "boy": "male", "male": "male", "woman": "female", "girl": "female",
-                "female": "female"}
 _GENDER_NOUN = {"male": ("man", "men"), "female": ("woman", "women")}
 
 
@@ -98,20 +96,6 @@ def fill(rng: Any, template: str, words: Mapping[str, str]) -> str:
 
 def template_fields(template: str) -> list[str]:
     return _FIELD.findall(template)
-
-
-# --- matching people (objects: common.object_matches) ---------------------------------------------
-
-def person_info_matches(person: Person, info: str | None) -> bool:
-    if info is None:
-        return True
-    if info in GENDER_WORDS:
-        return person.gender == GENDER_WORDS[info]
-    return info in (person.pose, person.gesture, person.garment, f"{person.color} {person.garment}")
-
-
-def person_matches(person: Person, ref: str, info: str | None = None) -> bool:
-    return (ref == "person" or person.name == ref) and person_info_matches(person, info)
 
 
 # --- people descriptions ----------------------------------------------------------------------------

@@ -3,6 +3,12 @@
 `WorldIndex` holds a world's static facts (which room a location is in, what each object and person looks
 like) and answers "which instances does this reference match?". It never holds the changing state: where
 things are now lives in the Petri net's marking, and callers pass it in.
+
+Why a second implementation: the simulator judges the plans that the generators' ground truth and the
+planners produce, so it must not share their code (`voiceplan.language.refs`); a bug there would then pass
+unnoticed on both sides. It is deliberately independent and more lenient (normalised spelling, plurals,
+filler words, a colour alone, gender words as references), since an LLM planner may word a reference
+differently. tests/test_reference_matching.py holds one table of cases that both must agree on.
 """
 from __future__ import annotations
 
@@ -138,7 +144,9 @@ class WorldIndex:
 
     # ---- objects ------------------------------------------------------------------------------
     def objects_matching(self, ref: str) -> tuple[str, ...]:
-        """Ids (world order) of the instances a name / category / `object` reference matches."""
+        """Ids (world order) of the instances a name / category / `object` reference matches.
+
+        The simulator's own rule, independent of `voiceplan.language.refers_to_object` (see the module doc)."""
         key = norm(ref)
         hit = self._object_memo.get(key)
         if hit is None:
@@ -189,7 +197,8 @@ class WorldIndex:
 
     def person_info_matches(self, pid: str, info: str | None) -> bool:
         """`person_info` as a filter: a gender word, a pose, a gesture, or clothing
-        ("blue t shirt", "t shirt", or the colour alone)."""
+        ("blue t shirt", "t shirt", or the colour alone). The simulator's own rule, independent of
+        `voiceplan.language.person_info_matches` (see the module doc)."""
         v = vocabulary()
         key = norm(info)
         if not key:

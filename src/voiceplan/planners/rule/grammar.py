@@ -7,7 +7,7 @@ The grammar (grammar.yaml) is written in a compact notation:
 
     word            a literal word (normalised)
     @type           a lexicon phrase of that type (longest candidates first)
-    $group          a verb group or word list of commands/vocabulary.yaml (also a lexicon type)
+    $group          a verb group or word list of language/vocabulary.yaml (also a lexicon type)
     <rule>          a sub-rule; its captures join the enclosing ones
     [ ... ]         optional (tried with, then without)
     ( a | b )       choice, in order

@@ -1,7 +1,7 @@
 """The parser's lexicon: every word or phrase the command language can use, with its type and canonical value.
 
 Built per arena (locations, rooms, objects, categories, names, gestures) plus the semantic map in hand
-(names the robot knows) plus the command language of `commands/vocabulary.yaml` (verbs, poses, colours,
+(names the robot knows) plus the command language of `language/vocabulary.yaml` (verbs, poses, colours,
 garments, topics, ...) plus the parser's own words in `grammar.yaml`. A phrase may have several entries
 ("orange" is an object and a colour; "food" is a category in singular and plural); the grammar asks for
 a type and gets the candidates at a position longest first ("kitchen cabinet" before "kitchen").

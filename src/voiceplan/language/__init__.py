@@ -1,0 +1,16 @@
+"""The command language that the generators speak and the rule planner reads.
+
+It sits below both (neither `voiceplan.commands` nor `voiceplan.planners`), so a planner loads the
+words and the reference rules without loading the generators:
+
+    vocabulary (vocabulary.yaml)  verb synonyms, person descriptors, fixed phrases of dialogue
+    refs       (refs.py)          what a reference means: does "drink" denote this cola, does
+                                  "waving" describe this person (docs/actions.md, "Resolving references")
+
+The simulator judges plans against these rules, so it keeps its own implementation (`voiceplan.sim.refs`);
+tests/test_reference_matching.py checks that the two agree on a shared table of cases.
+"""
+from voiceplan.language.refs import GENDER_WORDS, person_info_matches, person_matches, refers_to_object
+from voiceplan.language.vocabulary import vocabulary
+
+__all__ = ["GENDER_WORDS", "person_info_matches", "person_matches", "refers_to_object", "vocabulary"]
