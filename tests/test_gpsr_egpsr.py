@@ -12,8 +12,10 @@ import pytest
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.commands import NotExecutable, TaskContext, WorldBuilder, egpsr, generate_split, gpsr, task_kinds
-from voiceplan.commands import legacy_common as lc
-from voiceplan.commands.common import count_templates, object_matches
+from voiceplan.commands.draft import Draft
+from voiceplan.commands.map_check import leaves_out_location, nearest_in_map_check
+from voiceplan.commands.objects import object_matches
+from voiceplan.commands.templates import count_templates, render
 from voiceplan.commands.registry import REGISTRY
 from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR, Plan, plan_json_schema
@@ -157,14 +159,14 @@ def test_generate_split_counts(family, n):
 def test_every_template_is_spoken(family, monkeypatch):
     """Each template of each kind is drawn and completes (no missing word, no wrong recipe)."""
     used: set[tuple[str, str]] = set()
-    finish = lc.Draft.finish
+    finish = Draft.finish
 
     def recording(self, *args, **kwargs):
         sample = finish(self, *args, **kwargs)
         used.add((self.kind, self.template))
         return sample
 
-    monkeypatch.setattr(lc.Draft, "finish", recording)
+    monkeypatch.setattr(Draft, "finish", recording)
     arena = load_arena("gpsr2018")
     for kind in task_kinds(family):
         for i in range(120):
@@ -185,7 +187,7 @@ def test_incomplete_commands_go_to_the_nearest_matching_placement(splits):
         start = arena.location(arena.start)
         for family in FAMILIES:
             for e in splits[family, arena_name]:
-                if not lc.leaves_out_location(e.frame):
+                if not leaves_out_location(e.frame):
                     continue
                 ref = e.frame["slots"]["object"]
                 holding = {o.location for o in e.world.objects if object_matches(arena, o, ref)}
@@ -200,7 +202,7 @@ def test_incomplete_commands_go_to_the_nearest_matching_placement(splits):
 
 def test_map_check_drops_incomplete_commands_the_map_contradicts():
     arena = load_arena("gpsr2018")
-    check = lc.nearest_in_map_check(arena)
+    check = nearest_in_map_check(arena)
     full, report = generate_split("gpsr", arena, 80, 5, "map", 0.0, check=check, progress=False)
     assert not any(k.startswith("rejected") for k in report["dropped"])
     sparse, report = generate_split("gpsr", arena, 150, 5, "map", 0.5, check=check, progress=False)
@@ -219,13 +221,37 @@ def test_offer_to_all_reaches_everyone_in_the_room(splits):
             assert told == in_room and len(told) >= 1
 
 
-def test_fill_speaks_verb_synonyms_and_rejects_unknown_fields():
+def test_render_speaks_vocabulary_fields_and_rejects_unknown_slots():
+    """One template syntax for every family: `{v_X}` verb synonyms, `{w_X}` vocabulary words, `{then}`."""
     rng = random.Random(0)
-    text = lc.fill(rng, "{take} the {object} from the {source}", {"object": "cup", "source": "desk"})
+    text = render(rng, "{v_take} the {object} from the {source} {then} {w_bring_me} it", object="cup", source="desk")
     verb = text[: text.index(" the cup")]
     assert verb in vocabulary()["verbs"]["take"]
+    assert any(f" {j} " in text for j in vocabulary()["joiners"])
+    assert any(text.endswith(f"{w} it") for w in vocabulary()["bring_me"])
     with pytest.raises(KeyError):
-        lc.fill(rng, "{no_such_field}", {})
+        render(rng, "{no_such_field}")
+
+
+def test_every_family_speaks_one_template_syntax():
+    """gpsr, egpsr and gpsr2024 templates draw vocabulary only through `{v_X}` (a verb group), `{w_X}`
+    (a word list) and `{then}`; each names a real entry of vocabulary.yaml."""
+    from voiceplan.commands import gpsr2024
+    from voiceplan.commands.templates import template_fields
+
+    vocab = vocabulary()
+    seen = set()
+    for module in (gpsr, egpsr, gpsr2024):
+        for variants in module.TEMPLATES.values():
+            for templates in variants.values():
+                for t in templates:
+                    for field in template_fields(t):
+                        if field.startswith("v_"):
+                            assert field[2:] in vocab["verbs"], (module.__name__, t)
+                        elif field.startswith("w_"):
+                            assert isinstance(vocab.get(field[2:]), list), (module.__name__, t)
+                        seen.add((module.__name__, field[:2]))
+    assert {(m.__name__, "v_") for m in (gpsr, egpsr, gpsr2024)} <= seen
 
 
 def test_doors_need_doors():

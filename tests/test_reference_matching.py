@@ -14,8 +14,8 @@ import pytest
 from voiceplan.arenas import load_arena
 from voiceplan.arenas.model import Arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
-from voiceplan.commands.common import object_matches, spec_matches
-from voiceplan.commands.gpsr2024_parts import Who
+from voiceplan.commands.objects import object_matches, spec_matches
+from voiceplan.commands.people import Who
 from voiceplan.language import person_info_matches, person_matches, refers_to_object
 from voiceplan.planners.rule.frame_to_plan import Knowledge
 from voiceplan.planners.rule.mapview import read_map
@@ -122,9 +122,9 @@ def test_person_references_agree(ref: str, info: str | None, who: str, expected:
     ("name", "anna", "anna", True), ("name", "anna", "someone", False), ("gesture", "waving", "anna", True),
     ("gesture", "waving", "someone", False), ("pose", "standing", "someone", True),
     ("clothing", "blue t shirt", "anna", True), ("clothing", "blue t shirt", "someone", False),
-    ("any", None, "someone", True),
+    ("gender", "woman", "anna", True), ("gender", "man", "anna", False), ("any", None, "someone", True),
 ])
-def test_gpsr2024_person_descriptions_follow_the_shared_rule(kind: str, value: str | None, who: str,
+def test_person_descriptions_follow_the_shared_rule(kind: str, value: str | None, who: str,
                                                             expected: bool) -> None:
     who_ = Who(kind, value)
     person = PEOPLE[who]

@@ -2,25 +2,27 @@
 
 Each task kind samples its slots, places what the plan needs in the world (distractors keep every
 reference unique), and renders one of its templates. TEMPLATES is the whole task grammar; follow-ups
-("... then guide them to the kitchen") and person/object phrases are in gpsr2024_parts. Plans follow
+("... then guide them to the kitchen") are in followups.py, person phrases in people.py, and the
+scene a command is built in is scene.py (shared with gpsr/egpsr). Plans follow
 docs/actions.md "Plan conventions" through the helpers of voiceplan.plans.steps.
 """
 from __future__ import annotations
 
 from voiceplan.arenas.model import ArenaObject
 from voiceplan.commands.builder import NotExecutable
-from voiceplan.commands.common import count_templates, metric, object_matches, unused_name
-from voiceplan.commands.gpsr2024_parts import (
-    ObjRef, Scene, Who, object_followup, person_followup, who_phrase,
-)
-from voiceplan.commands.gpsr2024_parts import template_count as _followup_template_count
+from voiceplan.commands.followups import object_followup, person_followup
+from voiceplan.commands.followups import template_count as _followup_template_count
+from voiceplan.commands.objects import ObjRef, metric, object_matches
+from voiceplan.commands.people import Who, unused_name, who_phrase
 from voiceplan.commands.registry import Sample, TaskContext, task
+from voiceplan.commands.scene import Scene
+from voiceplan.commands.templates import count_templates
+from voiceplan.language.vocabulary import vocabulary
+from voiceplan.plans.schema import OPERATOR
 from voiceplan.plans.steps import (
     a, count_at, deliver_to_operator, describe_person, fetch, find_object, find_person, mention,
     say_to, tell_operator,
 )
-from voiceplan.language.vocabulary import vocabulary
-from voiceplan.plans.schema import OPERATOR
 from voiceplan.world.goals import (
     Answered, FoundObject, FoundPerson, Followed, Guided, Holding, Told,
 )
@@ -143,7 +145,7 @@ def go_find(ctx: TaskContext) -> Sample:
                             {"place": place, "object": ref.ref}, steps, [FoundObject(object=ref.ref)],
                             place=place, obj=ref.phrase)
     place = scene.pick(_person_places(scene), "place with people")
-    who, person, steps, _ = scene.meet(place, ("name",) if variant == "meet" else GESTURE_OR_POSE)
+    who, person, steps, _ = scene.meet_who(place, ("name",) if variant == "meet" else GESTURE_OR_POSE)
     return scene.sample("go_find", _template(scene, "go_find", variant),
                         {"place": place, "person": who.frame()}, steps, [FoundPerson(person=person.id)],
                         place=place, who_here=who_phrase(ctx.rng, who))
@@ -195,7 +197,7 @@ def find_person_then(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     variant = ctx.rng.choice(sorted(TEMPLATES["find_person_then"]))
     room = scene.pick(scene.person_rooms(), "room with people")
-    who, person, steps, var = scene.meet(room, ("name",) if variant == "meet" else GESTURE_OR_POSE)
+    who, person, steps, var = scene.meet_who(room, ("name",) if variant == "meet" else GESTURE_OR_POSE)
     follow = person_followup(scene, var, person)
     return scene.sample("find_person_then", _template(scene, "find_person_then", variant),
                         {"room": room, "person": who.frame(), "followup": follow.frame},
@@ -207,7 +209,7 @@ def find_person_then(ctx: TaskContext) -> Sample:
 def greet_person(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     room = scene.pick(scene.person_rooms(), "room with people")
-    who, person, steps, var = scene.meet(room, ("name", "clothing"))
+    who, person, steps, var = scene.meet_who(room, ("name", "clothing"))
     follow = person_followup(scene, var, person)
     hello = vocabulary()["dialogue"]["greeting"]
     return scene.sample("greet_person", _template(scene, "greet_person"),
@@ -221,7 +223,7 @@ def greet_person(ctx: TaskContext) -> Sample:
 def tell_topic(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     room = scene.pick(scene.person_rooms(), "room with people")
-    who, person, steps, var = scene.meet(room, ("gesture",))
+    who, person, steps, var = scene.meet_who(room, ("gesture",))
     topic = ctx.rng.choice(vocabulary()["tell_topics"])
     return scene.sample("tell_topic", _template(scene, "tell_topic"),
                         {"room": room, "person": who.frame(), "topic": topic},
@@ -233,7 +235,7 @@ def tell_topic(ctx: TaskContext) -> Sample:
 def answer_question(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     room = scene.pick(scene.person_rooms(), "room with people")
-    who, person, steps, var = scene.meet(room, GESTURE_OR_POSE)
+    who, person, steps, var = scene.meet_who(room, GESTURE_OR_POSE)
     return scene.sample("answer_question", _template(scene, "answer_question"),
                         {"room": room, "person": who.frame()},
                         steps + [a("answer_question", person=var)], [Answered(person=person.id)],
@@ -247,7 +249,7 @@ def meet_then_find(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     source = scene.pick(scene.spots(), "place for a person")
     room = scene.room_of(source)
-    who, person, steps, var = scene.meet(source, ("name",))
+    who, person, steps, var = scene.meet_who(source, ("name",))
     steps += [a("move_to", destination=room), a("find_person", person=var)]
     return scene.sample("meet_then_find", _template(scene, "meet_then_find"),
                         {"name": who.value, "source": source, "room": room}, steps,
@@ -260,7 +262,7 @@ def follow_named(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     source = scene.pick(scene.spots(), "place for a person")
     room = scene.pick([r for r in scene.arena.rooms if r != scene.room_of(source)], "other room")
-    who, person, steps, var = scene.meet(source, ("name",))
+    who, person, steps, var = scene.meet_who(source, ("name",))
     return scene.sample("follow_named", _template(scene, "follow_named"),
                         {"name": who.value, "source": source, "destination": room},
                         steps + [a("follow", person=var, destination=room)],
@@ -272,7 +274,7 @@ def follow_named(ctx: TaskContext) -> Sample:
 def follow_gesture(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     place = scene.pick(_person_places(scene), "place with people")
-    who, person, steps, var = scene.meet(place, GESTURE_OR_POSE)
+    who, person, steps, var = scene.meet_who(place, GESTURE_OR_POSE)
     return scene.sample("follow_gesture", _template(scene, "follow_gesture"),
                         {"place": place, "person": who.frame()},
                         steps + [a("follow", person=var)], [Followed(person=person.id)],
@@ -284,7 +286,7 @@ def guide_person(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     source = scene.pick(scene.spots(), "place for a person")
     dest = scene.pick(scene.destinations(scene.room_of(source)), "destination")
-    who, person, steps, var = scene.meet(source, ("name", "gesture", "pose", "clothing"))
+    who, person, steps, var = scene.meet_who(source, ("name", "gesture", "pose", "clothing"))
     return scene.sample("guide_person", _template(scene, "guide_person"),
                         {"person": who.frame(), "source": source, "destination": dest},
                         steps + [a("guide", person=var, destination=dest)],

@@ -20,7 +20,7 @@ verbs:
   serve: [serve]
   offer: [offer]
   pour: [pour]
-  # older GPSR / EGPSR (commands/legacy_common.py): "... and come back to me", "store the cup in the cupboard"
+  # older GPSR / EGPSR (commands/recipes.py): "... and come back to me", "store the cup in the cupboard"
   come_back: [come back, go back, return]
   store: [store, put away]
   introduce: [introduce]
@@ -57,7 +57,7 @@ bring_me: [bring me, give me]
 question_nouns: [question, quiz]
 # Words that join a command's parts ("find the cola in the kitchen then take it").
 joiners: [then, and]
-# Older GPSR / EGPSR (commands/legacy_common.py): what the robot says in dialogue steps. `greeting` is the
+# Older GPSR / EGPSR (commands/recipes.py): what the robot says in dialogue steps. `greeting` is the
 # `say` text of every greeting; `introduce` is formatted with the introduced person's name.
 dialogue:
   greeting: hello

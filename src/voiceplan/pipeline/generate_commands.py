@@ -8,7 +8,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.commands.generate import generate_split
-from voiceplan.commands.legacy_common import nearest_in_map_check
+from voiceplan.commands.map_check import nearest_in_map_check
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.tracking import tracked_run
 
