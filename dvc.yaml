@@ -21,6 +21,7 @@ stages:
       - stages/generate_commands.py
       - src/voiceplan/pipeline/generate_commands.py
       - src/voiceplan/commands
+      - src/voiceplan/language
       - src/voiceplan/arenas
       - src/voiceplan/plans
       - src/voiceplan/world
@@ -107,6 +108,7 @@ stages:
       - src/voiceplan/pipeline/evaluate_baseline.py
       - src/voiceplan/evaluation
       - src/voiceplan/planners
+      - src/voiceplan/language
       - src/voiceplan/sim
       - data/commands
       - data/alfred
