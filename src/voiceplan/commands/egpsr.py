@@ -48,7 +48,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "go_find_follow": ["{v_go} the {where}, {v_find} {who}, and {v_follow} {pron}"],
         "go_find_tell": ["{v_go} the {where}, {v_find} {who}, and tell {pron} {topic}"],
         "go_find_answer": ["{v_go} the {where}, {v_find} {who}, and {v_answer} a {w_question_nouns}"],
-        "take_place_tell": ["{v_take} {object} from the {source}, {v_place} it on the {destination}, and tell me {topic}"],
+        "take_place_tell": ["{v_take} {object} from the {source}, {v_place} it on the {destination}, "
+                            "and tell me {topic}"],
         "tell_go_find": ["tell me {topic}, {v_go} the {where}, and {v_find} {who}"],
     },
     "count_objects": {

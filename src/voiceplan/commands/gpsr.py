@@ -61,7 +61,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
                   "{v_meet} {who} {in_where}, {v_follow} {pron} to the {destination}, then {v_come_back} to me",
                   "{v_find} {who} {in_where}, {v_follow} {pron} to the {destination}, and {v_come_back} to me"],
         "to_place": ["{v_follow} {who} from the {where} to the {destination} and {v_come_back} to the {back}",
-                     "{v_meet} {who} {in_where}, {v_follow} {pron} to the {destination}, and {v_come_back} to the {back}"],
+                     "{v_meet} {who} {in_where}, {v_follow} {pron} to the {destination}, "
+                     "and {v_come_back} to the {back}"],
     },
     "incomplete": {
         "to_me": ["{w_bring_me} {object}",
@@ -100,7 +101,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "offer": ["{v_offer} {thing} to {who} {in_where}",
                   "{v_find} {who} {in_where} and {v_offer} {pron} {thing}"],
         "introduce": ["{v_introduce} {who} {in_where} to {who2} {in_where2}",
-                      "{v_meet} {who} {in_where}, {v_guide} {pron} to the {where2}, and {v_introduce} {pron} to {who2}"],
+                      "{v_meet} {who} {in_where}, {v_guide} {pron} to the {where2}, "
+                      "and {v_introduce} {pron} to {who2}"],
         "introduce_self": ["{v_introduce} yourself to {who} {in_where}",
                            "{v_go} the {where}, {v_find} {who}, and {v_introduce} yourself"],
         "welcome": ["{v_greet} {who} {in_where} and {v_guide} {pron} to the {destination}"],
