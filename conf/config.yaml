@@ -9,6 +9,7 @@ defaults:
   - adaptation: lora_gcd
   - train: default
   - eval: default
+  - limits: default                 # bounds on one input's work in the CLI tools
   - _self_
   # last, so a profile may also set other groups' knobs: smoke (tests) | quick (CPU default, `make repro`)
   # | paper (Table I sizes, full budget)

@@ -2,6 +2,11 @@
 
 Each concern contributes its own subcommands through a `register(subparsers)` function in its
 `cli` module, so this file stays a thin dispatcher and no package imports another's CLI.
+
+Errors the user can cause (a missing or unreadable file, a directory where a file belongs, malformed
+YAML or JSON, a value out of range) end here as one line `voiceplan COMMAND: error: ...` and exit
+status 2, never a traceback. Commands that read many lines report bad lines per line instead and
+exit 1 (see each command's --help).
 """
 from __future__ import annotations
 
@@ -21,6 +26,23 @@ SUBCOMMAND_MODULES: tuple[str, ...] = (
 
 class UserError(Exception):
     """An error caused by the user's input: printed as one line, exit code 2, no traceback."""
+
+
+def _yaml_error() -> type[Exception]:
+    import yaml
+
+    return yaml.YAMLError
+
+
+def describe_error(exc: BaseException) -> str:
+    """One line for the user: what went wrong and with which file, without Python internals."""
+    if isinstance(exc, OSError) and exc.strerror:
+        where = f": {exc.filename}" if exc.filename else ""
+        return f"{exc.strerror}{where}"
+    if isinstance(exc, RecursionError):
+        return "input nested too deeply"
+    text = " ".join(str(exc).split()) or type(exc).__name__
+    return text if len(text) <= 500 else text[:500] + " ... (truncated)"
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -50,8 +72,8 @@ def main(argv: list[str] | None = None) -> int:
         return 0
     try:
         return int(args.func(args) or 0)
-    except (UserError, FileNotFoundError, ValueError) as exc:
-        print(f"voiceplan {args.subcommand}: error: {exc}", file=sys.stderr)
+    except (UserError, OSError, ValueError, OverflowError, RecursionError, _yaml_error()) as exc:
+        print(f"voiceplan {args.subcommand}: error: {describe_error(exc)}", file=sys.stderr)
         return 2
 
 

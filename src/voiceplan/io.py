@@ -1,21 +1,66 @@
-"""Atomic file output: a killed stage leaves the previous outputs, never half-written ones."""
+"""Atomic file output: a file appears at its final name complete, or not at all; never half-written.
+
+Every output goes to a hidden temporary file beside the target (`.<name>.vp<pid>.<random>.tmp`) and is
+renamed over the target in one step. Run by hand, a killed stage therefore leaves the previous outputs.
+Under DVC it does not: `dvc repro` deletes a stage's outputs before running it (no stage sets
+`persist: true`, see dvc.yaml), so a kill leaves them missing; `dvc status` reports that, and `dvc repro`
+restores them from the run cache or reruns the stage deterministically. A kill can leave the hidden temp
+file behind (SIGKILL runs no cleanup); `remove_stale_temps` deletes those whose writer is gone, and the
+stage runner calls it when a stage starts, so `dvc checkout` does not stop on an unknown file.
+
+Targets are resolved first: a symlink is written through (its target is replaced), a directory or a
+non-regular file (device, FIFO) is refused with a clear error, and `-` means standard output.
+"""
 from __future__ import annotations
 
+import errno
 import json
 import os
+import re
+import stat
+import sys
 import tempfile
+import time
 from collections.abc import Iterable, Iterator
 from contextlib import contextmanager
 from pathlib import Path
-from typing import Any
+from typing import Any, TextIO
+
+STDIO = "-"
+# what tempfile.mkstemp in atomic_path makes: .<name>.vp<pid>.<8 random chars>.tmp (older: no vp<pid>)
+_TEMP = re.compile(r"^\.(?P<name>.+?)\.(?:vp(?P<pid>\d+)\.)?[a-z0-9_]{8}\.tmp$")
+STALE_TEMP_AGE_S = 24 * 3600  # a temp file this old is stale even if its pid was reused
+
+
+class OutputError(ValueError):
+    """An output path that cannot be written as asked (a directory, a device, ...): the user's to fix."""
+
+
+def output_target(path: str | os.PathLike[str]) -> Path:
+    """The regular file that writing to `path` replaces: symlinks resolved; directories and devices refused."""
+    target = Path(os.path.realpath(path))
+    try:
+        mode = target.stat().st_mode
+    except FileNotFoundError:
+        return target
+    except NotADirectoryError:
+        raise OutputError(f"cannot write {os.fspath(path)}: a parent of it is a regular file, not a folder") from None
+    if stat.S_ISDIR(mode):
+        raise OutputError(f"cannot write {os.fspath(path)}: it is a directory")
+    if not stat.S_ISREG(mode):
+        raise OutputError(f"cannot write {os.fspath(path)}: not a regular file (use - for standard output)")
+    return target
 
 
 @contextmanager
 def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
-    """Yield a temporary path beside `path`; on success it replaces `path` in one rename."""
-    target = Path(path)
-    target.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent)
+    """Yield a temporary path beside `path`'s target; on success it replaces the target in one rename."""
+    target = output_target(path)
+    try:
+        target.parent.mkdir(parents=True, exist_ok=True)
+    except (FileExistsError, NotADirectoryError):
+        raise OutputError(f"cannot write {os.fspath(path)}: a parent of it is a regular file, not a folder") from None
+    fd, tmp = tempfile.mkstemp(prefix=f".{target.name}.vp{os.getpid()}.", suffix=".tmp", dir=target.parent)
     os.close(fd)
     tmp_path = Path(tmp)
     umask = os.umask(0)
@@ -27,6 +72,87 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
     finally:
         if tmp_path.exists():
             tmp_path.unlink()
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def remove_stale_temps(*folders: str | os.PathLike[str]) -> list[Path]:
+    """Delete the hidden temp files `atomic_path` left under `folders` when its process was killed.
+
+    A temp file is stale when the pid in its name is gone (or it has none: written before pids were
+    recorded) or it is older than a day; files of a live writer are kept. Returns what was removed.
+    """
+    removed: list[Path] = []
+    now = time.time()
+    for folder in map(Path, folders):
+        if not folder.is_dir():
+            continue
+        for candidate in folder.rglob(".*.tmp"):
+            match = _TEMP.match(candidate.name)
+            if not match or not candidate.is_file():
+                continue
+            pid = match.group("pid")
+            try:
+                old = now - candidate.stat().st_mtime > STALE_TEMP_AGE_S
+            except FileNotFoundError:
+                continue
+            if pid is None or old or (int(pid) != os.getpid() and not _pid_alive(int(pid))):
+                candidate.unlink(missing_ok=True)
+                removed.append(candidate)
+    return removed
+
+
+@contextmanager
+def open_output(path: str | os.PathLike[str]) -> Iterator[TextIO]:
+    """A text stream to `path`, written atomically; `-` is standard output (written as it goes)."""
+    if os.fspath(path) == STDIO:
+        yield sys.stdout
+        sys.stdout.flush()
+        return
+    with atomic_path(path) as tmp, tmp.open("w", encoding="utf-8") as fh:
+        yield fh
+
+
+def read_bytes(path: str | os.PathLike[str]) -> bytes:
+    """The bytes of an input file; `-` is standard input. A directory is a clear error."""
+    if os.fspath(path) == STDIO:
+        return sys.stdin.buffer.read()
+    if Path(path).is_dir():
+        raise IsADirectoryError(errno.EISDIR, "is a directory, not a file", os.fspath(path))
+    with open(path, "rb") as fh:
+        return fh.read()
+
+
+def _refuse_constant(name: str) -> Any:
+    raise ValueError(f"{name} is not standard JSON (RFC 8259)")
+
+
+def _finite_float(text: str) -> float:
+    value = float(text)
+    if value in (float("inf"), float("-inf")):
+        raise ValueError(f"number {text[:40]} is too large for standard JSON")
+    return value
+
+
+def loads_strict(text: str) -> Any:
+    """json.loads that accepts only RFC 8259 JSON: no NaN/Infinity, no number that overflows to infinity."""
+    return json.loads(text, parse_constant=_refuse_constant, parse_float=_finite_float)
+
+
+def dumps_strict(data: Any) -> str:
+    """One line of RFC 8259 JSON (ValueError on NaN/infinity) that encodes as UTF-8 (UnicodeEncodeError on
+    a lone surrogate), so what we write any standard parser reads."""
+    text = json.dumps(data, ensure_ascii=False, allow_nan=False)
+    text.encode("utf-8")
+    return text
 
 
 def write_text(path: str | os.PathLike[str], text: str) -> None:

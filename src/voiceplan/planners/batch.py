@@ -1,45 +1,153 @@
-"""Plans a JSONL file of commands; a bad line gets an error entry and the run goes on."""
+"""Plans a JSONL file of commands one line at a time, so a bad line costs only that line.
+
+Each line is decoded (UTF-8), parsed (strict RFC 8259 JSON) and planned on its own, and each output line
+is encoded on its own. Every non-blank input line gives exactly one output line, in input order:
+
+- planned:    `{"id", "actions"}`
+- refused:    `{"id", "actions": [], "reason"}`: no plan, or the line is over a limit (voiceplan.limits)
+- unreadable: `{"id", "actions": [], "reason": "input line N: ...", "line": N}`: not UTF-8, not JSON, no
+  command; `id` is the record's own id when it could be read, else null (never a made-up id that could
+  clash with a real one).
+"""
 from __future__ import annotations
 
 import json
-from collections.abc import Iterator
-from pathlib import Path
+import os
+from collections.abc import Iterable, Iterator
+from dataclasses import dataclass
 from typing import Any
 
 from tqdm import tqdm
 
-from voiceplan.io import write_jsonl
+from voiceplan.io import dumps_strict, loads_strict, open_output, read_bytes
+from voiceplan.limits import Limits, default_limits, truncate
 from voiceplan.planners.base import Planner
+
+
+class BadLine(ValueError):
+    """An input line that cannot be read as a planning request."""
+
+
+@dataclass
+class BatchSummary:
+    """What a batch run wrote: the CLI's exit status and message come from it."""
+
+    lines: int = 0
+    planned: int = 0
+    refused: int = 0
+    unreadable: int = 0
 
 
 def hypotheses_of(record: dict[str, Any]) -> list[str]:
     """The hypotheses of an input line: `hypotheses` (list) or `command` (one string)."""
     if isinstance(record.get("hypotheses"), list) and record["hypotheses"]:
         if not all(isinstance(h, str) for h in record["hypotheses"]):
-            raise ValueError("'hypotheses' must be a list of strings")
+            raise BadLine("'hypotheses' must be a list of strings")
         return list(record["hypotheses"])
     if isinstance(record.get("command"), str):
         return [record["command"]]
-    raise ValueError("line needs 'command' (string) or 'hypotheses' (list of strings)")
+    raise BadLine("line needs 'command' (string) or 'hypotheses' (list of strings)")
 
 
-def plan_records(planner: Planner, lines: list[str], progress: bool = True) -> Iterator[dict[str, Any]]:
-    for number, line in enumerate(tqdm(lines, desc=f"planning ({planner.name})", disable=not progress), 1):
-        if not line.strip():
-            continue
-        try:
-            record = json.loads(line)
-            if not isinstance(record, dict):
-                raise ValueError("line is not a JSON object")
-            hyps = hypotheses_of(record)
-        except (json.JSONDecodeError, ValueError) as exc:
-            yield {"id": f"line {number}", "actions": [], "error": f"bad input line {number}: {exc}"}
-            continue
+def _over_limit(hyps: list[str], limits: Limits) -> str | None:
+    if len(hyps) > limits.max_hypotheses:
+        return f"{len(hyps)} hypotheses, over the limit of {limits.max_hypotheses} (--max-hypotheses)"
+    longest = max(len(h) for h in hyps)
+    if longest > limits.max_chars:
+        return f"a hypothesis of {longest} characters, over the limit of {limits.max_chars} (--max-chars)"
+    return None
+
+
+def _readable_id(record: Any) -> Any:
+    """The record's id if it can be written back as standard JSON, else None."""
+    if not isinstance(record, dict) or "id" not in record:
+        return None
+    try:
+        dumps_strict(record["id"])
+    except (ValueError, RecursionError):  # UnicodeEncodeError is a ValueError
+        return None
+    return record["id"]
+
+
+def _decode(raw: bytes | str) -> str:
+    if isinstance(raw, str):
+        return raw
+    try:
+        return raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise BadLine(f"not UTF-8 text (byte 0x{raw[exc.start]:02x} at column {exc.start + 1})") from None
+
+
+def _parse(text: str) -> dict[str, Any]:
+    try:
+        record = loads_strict(text)
+    except RecursionError:
+        raise BadLine("JSON nested too deeply") from None
+    except json.JSONDecodeError as exc:
+        raise BadLine(f"not JSON: {exc.msg} at column {exc.colno}") from None
+    except ValueError as exc:  # NaN, Infinity, 1e400
+        raise BadLine(f"not standard JSON: {exc}") from None
+    if not isinstance(record, dict):
+        raise BadLine("line is not a JSON object")
+    try:
+        dumps_strict(record)
+    except UnicodeEncodeError:
+        raise BadLine("text with a lone surrogate (\\ud800-\\udfff), not valid Unicode") from None
+    return record
+
+
+def _unreadable(number: int, reason: str, record: Any = None) -> dict[str, Any]:
+    return {"id": _readable_id(record), "actions": [], "reason": f"input line {number}: {reason}", "line": number}
+
+
+def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -> tuple[str, dict[str, Any]]:
+    """(kind, output record) for one non-blank input line; kind is planned, refused or unreadable."""
+    record: Any = None
+    try:
+        record = _parse(_decode(raw))
+        hyps = hypotheses_of(record)
+    except BadLine as exc:
+        return "unreadable", _unreadable(number, str(exc), record)
+    refusal = _over_limit(hyps, limits)
+    if refusal is not None:
+        return "refused", {"id": record.get("id"), "actions": [], "reason": refusal}
+    try:
         result = planner.plan(hyps, record.get("map"))
-        yield result.to_record(record.get("id", f"line {number}"))
+    except RecursionError:
+        return "unreadable", _unreadable(number, "JSON nested too deeply", record)
+    out = result.to_record(record.get("id"))
+    if "reason" in out:
+        out["reason"] = truncate(out["reason"], limits.max_reason_chars)
+    try:
+        dumps_strict(out)
+    except ValueError:  # e.g. a lone surrogate in a map name that the plan repeats
+        return "unreadable", _unreadable(number, "the plan repeats text that is not valid Unicode", record)
+    return ("planned" if out["actions"] else "refused"), out
 
 
-def plan_file(planner: Planner, input_path: str | Path, output_path: str | Path, progress: bool = True) -> int:
-    with open(input_path, encoding="utf-8") as fh:
-        lines = fh.readlines()
-    return write_jsonl(output_path, plan_records(planner, lines, progress))
+def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool = True,
+                 limits: Limits | None = None, summary: BatchSummary | None = None) -> Iterator[dict[str, Any]]:
+    """One output record per non-blank line of `lines` (numbered from 1), counted into `summary`."""
+    limits = limits or default_limits()
+    summary = summary if summary is not None else BatchSummary()
+    for number, raw in enumerate(tqdm(lines, desc=f"planning ({planner.name})", disable=not progress), 1):
+        if not raw.strip():
+            continue
+        kind, out = plan_line(planner, raw, number, limits)
+        summary.lines += 1
+        setattr(summary, kind, getattr(summary, kind) + 1)
+        yield out
+
+
+def plan_file(planner: Planner, input_path: str | os.PathLike[str], output_path: str | os.PathLike[str],
+              progress: bool = True, limits: Limits | None = None) -> BatchSummary:
+    """Plan every line of `input_path` (`-`: stdin) into `output_path` (`-`: stdout, else atomically)."""
+    lines = read_bytes(input_path).split(b"\n")
+    summary = BatchSummary()
+    with open_output(output_path) as fh:
+        for rec in plan_records(planner, lines, progress, limits, summary):
+            fh.write(dumps_strict(rec) + "\n")
+    return summary
+
+
+__all__ = ["BadLine", "BatchSummary", "hypotheses_of", "plan_file", "plan_line", "plan_records"]

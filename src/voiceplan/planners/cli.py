@@ -8,12 +8,22 @@ import sys
 from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.planners.base import PLANNERS, get_planner
+from voiceplan.limits import Limits, default_limits, positive_int, truncate
 from voiceplan.planners.batch import plan_file
+
+EPILOG = """\
+batch mode (--input FILE --output FILE; - is stdin/stdout): one output line per non-blank input line, in
+order: {"id", "actions"}, or {"id", "actions": [], "reason"} when there is no plan. A line that cannot be
+read (not UTF-8, not standard JSON, no command) gets {"id": its id or null, "actions": [], "reason":
+"input line N: ...", "line": N}; the other lines are still planned.
+exit status: 0 every line planned or refused with a reason; 1 some input lines were unreadable;
+2 an error (bad arguments, unreadable file, bad arena): nothing planned."""
 
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("plan", help="turn a command (text, JSONL file or WAV) into a plan",
-                       description="Plan a command. ENV is an arena name under conf/env/ or a path to an arena YAML.")
+                       description="Plan a command. ENV is an arena name under conf/env/ or a path to an arena YAML.",
+                       epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", nargs="?", help="the command text (omit with --input or --audio)")
     p.add_argument("--env", required=True, help="arena: a name under conf/env/ (e.g. robocup2024) or a YAML path")
     p.add_argument("--planner", default="rule", choices=sorted(PLANNERS), help="which planner (default: rule)")
@@ -21,18 +31,41 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--output", help="JSONL to write: {id, actions, reason?} per line")
     p.add_argument("--audio", help="a WAV file: transcribed to four hypotheses first")
     p.add_argument("--asr-model", default="tiny.en", help="recognizer for --audio (tiny.en, base, or a path)")
+    limits = default_limits()
+    p.add_argument("--max-chars", type=positive_int, default=limits.max_chars,
+                   help=f"longest command or hypothesis planned (default {limits.max_chars}, conf/limits)")
+    p.add_argument("--max-hypotheses", type=positive_int, default=limits.max_hypotheses,
+                   help=f"most hypotheses in one line (default {limits.max_hypotheses}, conf/limits)")
+    p.add_argument("--max-reason-chars", type=positive_int, default=limits.max_reason_chars,
+                   help=f"a reason longer than this is truncated (default {limits.max_reason_chars})")
     p.set_defaults(func=run)
 
 
+def _check_args(args: argparse.Namespace) -> None:
+    """Arguments that contradict each other are an error, not silently ignored."""
+    if args.input is not None:
+        if args.command is not None or args.audio:
+            raise ValueError("give a command, --input FILE or --audio FILE.wav, not several")
+        if not args.output:
+            raise ValueError("--input needs --output (- for standard output)")
+    elif args.output:
+        raise ValueError("--output is for batch mode: it needs --input")
+    elif args.audio and args.command is not None:
+        raise ValueError("give a command or --audio FILE.wav, not both")
+
+
 def run(args: argparse.Namespace) -> int:
+    _check_args(args)
+    limits = Limits(max_chars=args.max_chars, max_hypotheses=args.max_hypotheses,
+                    max_reason_chars=args.max_reason_chars)
     arena = load_arena(args.env)
     planner = get_planner(args.planner, arena)
-    if args.input:
-        if not args.output:
-            raise ValueError("--input needs --output")
-        n = plan_file(planner, args.input, args.output)
-        print(f"{n} plans written to {args.output}", file=sys.stderr)
-        return 0
+    if args.input is not None:
+        s = plan_file(planner, args.input, args.output, progress=args.output != "-", limits=limits)
+        where = "standard output" if args.output == "-" else args.output
+        print(f"{s.lines} lines to {where}: {s.planned} planned, {s.refused} refused, "
+              f"{s.unreadable} unreadable", file=sys.stderr)
+        return 1 if s.unreadable else 0
     if args.audio:
         from voiceplan.asr.recognize import Recognizer
 
@@ -41,9 +74,16 @@ def run(args: argparse.Namespace) -> int:
         hypotheses = [args.command]
     else:
         raise ValueError("give a command, --input FILE or --audio FILE.wav")
+    longest = max((len(h) for h in hypotheses), default=0)
+    if longest > limits.max_chars:
+        raise ValueError(f"the command has {longest} characters, over the limit of {limits.max_chars} (--max-chars)")
+    try:
+        "".join(hypotheses).encode("utf-8")
+    except UnicodeEncodeError:
+        raise ValueError("the command is not valid UTF-8 text") from None
     result = planner.plan(hypotheses, arena_semantic_map(arena))
     out = {"actions": [a.to_dict() for a in result.actions]}
     if not result.actions:
-        out["reason"] = result.reason or "no plan"
+        out["reason"] = truncate(result.reason or "no plan", limits.max_reason_chars)
     print(json.dumps(out, indent=2, ensure_ascii=False))
     return 0

@@ -5,6 +5,7 @@ defensively, into plain lists; a malformed map gives MapError with the reason in
 """
 from __future__ import annotations
 
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
@@ -62,7 +63,10 @@ def _distance(entry: Mapping[str, Any]) -> float:
     value = entry.get("distance", 0.0)
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise MapError(f"semantic map: distance of {entry['name']!r} is not a number")
-    return float(value)
+    number = float(value) if isinstance(value, float) or abs(value) < 10**300 else math.inf
+    if not math.isfinite(number):  # NaN compares false with everything: the "nearest" would be arbitrary
+        raise MapError(f"semantic map: distance of {entry['name']!r} is not a finite number")
+    return number
 
 
 def read_map(semantic_map: Mapping[str, Any] | None) -> MapView:

@@ -1,0 +1,55 @@
+"""Bounds on the work one input can cause in the command-line tools, from conf/limits/default.yaml.
+
+Why: a command-line tool reads whatever a user or a script hands it; without bounds a 10,000-hypothesis
+line or a 20,000-word command costs minutes and megabytes of reason text. The defaults live in conf/
+(the Hydra `limits` group) so they are configured like every other knob; each is also a CLI option.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from functools import lru_cache
+
+import yaml
+
+
+@dataclass(frozen=True)
+class Limits:
+    max_chars: int = 10000
+    max_hypotheses: int = 16
+    max_words: int = 500
+    max_reason_chars: int = 1000
+
+
+@lru_cache(maxsize=1)
+def default_limits() -> Limits:
+    """conf/limits/default.yaml when the conf/ folder is found, else the built-in values above."""
+    from voiceplan.arenas.model import conf_dir
+
+    try:
+        path = conf_dir() / "limits" / "default.yaml"
+        with open(path, encoding="utf-8") as fh:
+            data = yaml.safe_load(fh) or {}
+    except (OSError, yaml.YAMLError):
+        return Limits()
+    known = {f.name for f in fields(Limits)}
+    return Limits(**{k: int(v) for k, v in data.items() if k in known})
+
+
+def truncate(text: str, limit: int) -> str:
+    """`text` cut to `limit` characters, saying so, so echoed input cannot grow a reason without bound."""
+    if len(text) <= limit:
+        return text
+    return f"{text[:limit]} ... (truncated, {len(text)} characters)"
+
+
+def positive_int(value: str) -> int:
+    """argparse type: an integer >= 1."""
+    import argparse
+
+    try:
+        n = int(value)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not an integer: {value!r}") from None
+    if n < 1:
+        raise argparse.ArgumentTypeError(f"must be >= 1, got {n}")
+    return n
