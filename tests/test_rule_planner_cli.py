@@ -45,11 +45,12 @@ def test_batch_with_a_bad_line_goes_on(tmp_path: Path, capsys) -> None:
     ]
     src, dst = tmp_path / "in.jsonl", tmp_path / "out.jsonl"
     src.write_text("\n".join(lines) + "\n", encoding="utf-8")
-    assert main(["plan", "--env", "robocup2024", "--planner", "rule", "--input", str(src), "--output", str(dst)]) == 0
+    # exit 1: some lines were unreadable; they get an entry naming the line, with their own id if readable
+    assert main(["plan", "--env", "robocup2024", "--planner", "rule", "--input", str(src), "--output", str(dst)]) == 1
     out = [json.loads(line) for line in dst.read_text(encoding="utf-8").splitlines()]
-    assert [r["id"] for r in out] == ["a", "line 2", "c", "d", "line 5"]
+    assert [r["id"] for r in out] == ["a", None, "c", "d", "e"]
     assert out[0]["actions"] == [{"action": "move_to", "destination": "kitchen"}]
-    assert out[1]["actions"] == [] and "bad input line 2" in out[1]["error"]
+    assert out[1]["actions"] == [] and out[1]["line"] == 2 and out[1]["reason"].startswith("input line 2: not JSON")
     assert out[2]["actions"][0] == {"action": "move_to", "destination": "desk"}
-    assert out[3]["actions"] == [] and out[3]["reason"]
-    assert out[4]["actions"] == [] and "error" in out[4]
+    assert out[3]["actions"] == [] and out[3]["reason"] and "line" not in out[3]
+    assert out[4]["actions"] == [] and out[4]["line"] == 5 and "'command'" in out[4]["reason"]

@@ -181,7 +181,8 @@ def test_cli_simulate(files, capsys):
 
     plans, exs, tmp = files
     out = tmp / "cli.json"
-    assert main(["simulate", "--plans", str(plans), "--examples", str(exs), "--output", str(out), "--no-progress"]) == 0
+    # 1: scored, but the plans file has an unreadable line (the fixture's "{not json")
+    assert main(["simulate", "--plans", str(plans), "--examples", str(exs), "--output", str(out), "--no-progress"]) == 1
     printed = capsys.readouterr().out
     assert "overall" in printed and "split: valid" in printed and "task: catastrophic" in printed
     assert read_json(out)["overall"]["n"] == 5

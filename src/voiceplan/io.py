@@ -156,8 +156,8 @@ def dumps_strict(data: Any) -> str:
 
 
 def write_text(path: str | os.PathLike[str], text: str) -> None:
-    with atomic_path(path) as tmp:
-        tmp.write_text(text, encoding="utf-8")
+    with open_output(path) as fh:
+        fh.write(text)
 
 
 def write_json(path: str | os.PathLike[str], data: Any) -> None:
@@ -167,7 +167,7 @@ def write_json(path: str | os.PathLike[str], data: Any) -> None:
 def write_jsonl(path: str | os.PathLike[str], records: Iterable[Any]) -> int:
     """Write one JSON document per line; returns the number of lines written."""
     n = 0
-    with atomic_path(path) as tmp, tmp.open("w", encoding="utf-8") as fh:
+    with open_output(path) as fh:
         for rec in records:
             if hasattr(rec, "model_dump"):
                 rec = rec.model_dump(mode="json", exclude_none=True)

@@ -3,16 +3,22 @@
 `python stages/X.py --from-params` (what dvc.yaml runs) reads params.yaml, which DVC composed from conf/;
 `python stages/X.py profile=smoke` composes conf/ directly, and `-m` sweeps (Hydra multirun). Either way
 no Hydra output folder is written into the work tree for single runs.
+
+Before the stage's function runs, the hidden temp files that a killed earlier run left under the data
+and reports folders are removed (voiceplan.io.remove_stale_temps): DVC would otherwise find an unknown
+file inside a directory output and `dvc checkout` would refuse to overwrite it.
 """
 from __future__ import annotations
 
 import logging
+import os
 import sys
 from collections.abc import Callable
 from typing import Any
 
 from omegaconf import DictConfig
 
+from voiceplan.io import remove_stale_temps
 from voiceplan.pipeline.paths import project_root
 
 log = logging.getLogger("voiceplan")
@@ -22,6 +28,15 @@ QUIET = ["hydra.output_subdir=null", "hydra/job_logging=stdout", "hydra/hydra_lo
 
 class StageError(Exception):
     """A failure the user can fix (missing data, bad config): reported in one line, exit code 1."""
+
+
+def clean_stale_outputs(cfg: DictConfig) -> None:
+    """Remove temp files of killed writers under the folders stages write (cfg.paths, default data/ reports/)."""
+    paths = cfg.get("paths") or {}
+    root = project_root()
+    folders = [root / str(paths.get(key, key)) for key in ("data", "reports")]
+    for path in remove_stale_temps(*folders):
+        log.warning("removed %s, a temp file left by a killed run", os.path.relpath(path, root))
 
 
 def run_stage(fn: Callable[[DictConfig], Any]) -> None:
@@ -41,6 +56,7 @@ def run_stage(fn: Callable[[DictConfig], Any]) -> None:
     sys.argv = [sys.argv[0], *argv, *extra]
 
     def _main(cfg: DictConfig) -> Any:
+        clean_stale_outputs(cfg)
         try:
             return fn(cfg)
         except StageError as exc:

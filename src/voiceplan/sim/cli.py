@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+import sys
 from typing import Any
 
 from rich.console import Console
@@ -17,7 +18,10 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     p = subparsers.add_parser(
         "simulate", help="execute plans in their world states and report action success, EC, SR, GC",
         description="Execute each example's plan in the Petri-net simulator and aggregate the metrics "
-                    "per split and task type.")
+                    "per split and task type.",
+        epilog="exit status: 0 scored; 1 scored, but the plans file has no usable line (every example then "
+               "scores 'no plan') or some of its lines are unreadable (counted, skipped); 2 an error "
+               "(missing or unreadable file, bad examples file): nothing scored.")
     p.add_argument("--plans", required=True, help="planner output, JSONL: {id, actions, reason} or {id, error}")
     p.add_argument("--examples", required=True, help="dataset, JSONL of Example records")
     p.add_argument("--output", help="write the metrics as JSON here (atomically)")
@@ -61,4 +65,8 @@ def run(args: argparse.Namespace) -> int:
         console.print("[yellow]note:[/yellow] " + ", ".join(notes))
     if args.output:
         console.print(f"metrics written to {args.output}")
-    return 0
+    if not inputs["n_plans"]:
+        print(f"voiceplan simulate: warning: {args.plans} has no usable plan line: every example scored "
+              "'no plan'", file=sys.stderr)
+        return 1
+    return 1 if inputs["unreadable_plan_lines"] else 0

@@ -1,13 +1,14 @@
 """Score a planner's output file against a dataset file (what `voiceplan simulate` runs).
 
-Plans file: one JSON object per line, `{"id": ..., "actions": [...], "reason": "..."}`, or
-`{"id": ..., "error": "..."}` when the planner could not handle that input. Examples file: one
+Plans file: one JSON object per line, `{"id": ..., "actions": [...], "reason": "..."}` (what
+`voiceplan plan --input` writes; an input line it could not read also has `"line"`), or the older
+`{"id": ..., "error": "..."}`. Lines are read one at a time: a line that is not UTF-8, not standard JSON,
+nested too deeply or without a string `id` is counted as unreadable and skipped, never fatal. Examples file: one
 `voiceplan.datasets.Example` per line. Every example is scored; an id with no plan line counts as invalid
 ("no plan"), so a planner that skips hard inputs cannot look better than one that answers them.
 """
 from __future__ import annotations
 
-import json
 import os
 from typing import Any
 
@@ -15,7 +16,7 @@ from pydantic import ValidationError
 from tqdm import tqdm
 
 from voiceplan.datasets.example import Example
-from voiceplan.io import write_json, write_jsonl
+from voiceplan.io import loads_strict, read_bytes, write_json, write_jsonl
 from voiceplan.sim.executor import Executor, default_executor
 from voiceplan.sim.metrics import Score, aggregate, score
 
@@ -45,22 +46,21 @@ def read_plans(path: str | os.PathLike[str]) -> tuple[dict[str, dict[str, Any]],
     """Plan entries by id (first one wins) and counts of lines that could not be used."""
     plans: dict[str, dict[str, Any]] = {}
     counts = {"unreadable_plan_lines": 0, "duplicate_plan_ids": 0}
-    with open(path, encoding="utf-8") as fh:
-        for line in fh:
-            if not line.strip():
-                continue
-            try:
-                entry = json.loads(line)
-            except json.JSONDecodeError:
-                counts["unreadable_plan_lines"] += 1
-                continue
-            if not isinstance(entry, dict) or not isinstance(entry.get("id"), str):
-                counts["unreadable_plan_lines"] += 1
-                continue
-            if entry["id"] in plans:
-                counts["duplicate_plan_ids"] += 1
-                continue
-            plans[entry["id"]] = entry
+    for raw in read_bytes(path).split(b"\n"):
+        if not raw.strip():
+            continue
+        try:
+            entry = loads_strict(raw.decode("utf-8"))
+        except (ValueError, RecursionError):  # not UTF-8, not JSON, NaN/Infinity, too deep
+            counts["unreadable_plan_lines"] += 1
+            continue
+        if not isinstance(entry, dict) or not isinstance(entry.get("id"), str):
+            counts["unreadable_plan_lines"] += 1
+            continue
+        if entry["id"] in plans:
+            counts["duplicate_plan_ids"] += 1
+            continue
+        plans[entry["id"]] = entry
     return plans, counts
 
 
@@ -74,7 +74,10 @@ def score_entry(entry: dict[str, Any] | None, example: Example, executor: Execut
         return score(None, example, executor, error="violates the plan schema: no 'actions' field")
     actions = entry["actions"]
     plan_like: Any = actions if isinstance(actions, str) else {"actions": actions}
-    return score(plan_like, example, executor)
+    try:
+        return score(plan_like, example, executor)
+    except RecursionError:
+        return score(None, example, executor, error="violates the plan schema: nested too deeply")
 
 
 def simulate_files(plans_jsonl: str | os.PathLike[str], examples_jsonl: str | os.PathLike[str],
