@@ -36,10 +36,14 @@ def default_limits() -> Limits:
 
 
 def truncate(text: str, limit: int) -> str:
-    """`text` cut to `limit` characters, saying so, so echoed input cannot grow a reason without bound."""
+    """`text` cut to about `limit` characters, saying so, so echoed input cannot grow a reason without bound.
+
+    The middle goes: a reason's start says where parsing stopped and its end what went wrong there.
+    """
     if len(text) <= limit:
         return text
-    return f"{text[:limit]} ... (truncated, {len(text)} characters)"
+    head, tail = (2 * limit) // 3, limit // 3
+    return f"{text[:head]} ... ({len(text) - head - tail} characters truncated) ... {text[len(text) - tail:]}"
 
 
 def positive_int(value: str) -> int:

@@ -85,15 +85,21 @@ def _parse(text: str) -> dict[str, Any]:
         raise BadLine("JSON nested too deeply") from None
     except json.JSONDecodeError as exc:
         raise BadLine(f"not JSON: {exc.msg} at column {exc.colno}") from None
-    except ValueError as exc:  # NaN, Infinity, 1e400
+    except ValueError as exc:  # NaN, Infinity, 1e400, an integer of thousands of digits
         raise BadLine(f"not standard JSON: {exc}") from None
     if not isinstance(record, dict):
         raise BadLine("line is not a JSON object")
+    return record
+
+
+def _check_writable(record: dict[str, Any]) -> None:
+    """What we read must be writable back as UTF-8 JSON: no lone surrogates, no nesting that is too deep."""
     try:
         dumps_strict(record)
     except UnicodeEncodeError:
         raise BadLine("text with a lone surrogate (\\ud800-\\udfff), not valid Unicode") from None
-    return record
+    except RecursionError:
+        raise BadLine("JSON nested too deeply") from None
 
 
 def _unreadable(number: int, reason: str, record: Any = None) -> dict[str, Any]:
@@ -105,6 +111,7 @@ def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -
     record: Any = None
     try:
         record = _parse(_decode(raw))
+        _check_writable(record)
         hyps = hypotheses_of(record)
     except BadLine as exc:
         return "unreadable", _unreadable(number, str(exc), record)
@@ -120,7 +127,7 @@ def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -
         out["reason"] = truncate(out["reason"], limits.max_reason_chars)
     try:
         dumps_strict(out)
-    except ValueError:  # e.g. a lone surrogate in a map name that the plan repeats
+    except (ValueError, RecursionError):  # e.g. a lone surrogate in a map name that the plan repeats
         return "unreadable", _unreadable(number, "the plan repeats text that is not valid Unicode", record)
     return ("planned" if out["actions"] else "refused"), out
 
