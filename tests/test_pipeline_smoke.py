@@ -5,26 +5,15 @@ stages are deterministic (a forced rerun reproduces the same output hashes) and 
 output folders behind.
 """
 import os
-import shutil
 import subprocess
 import sys
 from pathlib import Path
 
 import pytest
 import yaml
+from repo_copy import copy_checkout
 
 pytestmark = [pytest.mark.slow, pytest.mark.xdist_group("repro")]
-
-
-def _copy_checkout(root: Path, dest: Path) -> None:
-    listed = subprocess.run(["git", "ls-files", "--cached", "--others", "--exclude-standard", "-z"],
-                            cwd=root, capture_output=True, text=True, check=True).stdout
-    for rel in filter(None, listed.split("\0")):
-        src = root / rel
-        if src.is_file():
-            (dest / rel).parent.mkdir(parents=True, exist_ok=True)
-            shutil.copy2(src, dest / rel)
-    subprocess.run(["git", "init", "-q"], cwd=dest, check=True)
 
 
 def _run(args: list[str], cwd: Path, env: dict[str, str]) -> str:
@@ -39,7 +28,7 @@ def smoke_repo(tmp_path_factory, root):
         pytest.skip("ALFRED_ROOT not set: the convert_alfred stage needs the json_2.1.0 tree")
     repo = tmp_path_factory.mktemp("smoke") / "repo"
     repo.mkdir()
-    _copy_checkout(root, repo)
+    copy_checkout(root, repo)
     env = dict(os.environ)
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env['PATH']}"
     env["MLFLOW_TRACKING_URI"] = f"sqlite:///{repo / 'mlflow.db'}"
