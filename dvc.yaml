@@ -1,6 +1,18 @@
 # The whole data flow. Each stage is a thin Hydra app (stages/) calling one library function;
 # params come from params.yaml, composed from conf/ (`dvc exp run` or `make params`).
 # Plots are declared once here (the files are stage outputs below); `dvc plots show` renders them.
+#
+# Kills: no output sets `persist: true`, on purpose. DVC deletes a stage's outputs before running it, so a
+# killed stage leaves them missing (never half-written: voiceplan.io writes atomically); `dvc status`
+# reports that and `dvc repro` restores them, from the run cache when these deps/params ran before, else by
+# rerunning the (deterministic) stage. Per stage we weighed `persist: true` (a kill keeps the previous
+# outputs) against that, and the run cache wins for every stage here: persist turns the run cache off for
+# the whole stage (dvc/stage/cache.py: _can_hash), and the directory outputs (data/commands, data/alfred,
+# data/noisy, data/spoken) would keep stale files from an earlier config (e.g. a split since removed);
+# the git-tracked reports are small and rewritten by the same run. The expensive stages (spoken,
+# evaluate_baseline) gain most from the run cache. Temp files a kill leaves are ignored (.dvcignore) and
+# removed when the next stage starts (voiceplan/pipeline/stage.py); MLflow runs it left RUNNING are marked
+# KILLED then (voiceplan/tracking).
 plots:
   - datasets:
       template: bar_horizontal

@@ -901,6 +901,11 @@ eval:
   - alfred_train
   - alfred_valid_seen
   - alfred_valid_unseen
+limits:
+  max_chars: 10000
+  max_hypotheses: 16
+  max_words: 500
+  max_reason_chars: 1000
 seed: 0
 paths:
   data: data
