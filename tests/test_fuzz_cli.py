@@ -271,10 +271,17 @@ def test_file_errors_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[
     _error_line(capsys, [*plan, "--input", str(src)], "--input needs --output")
     _error_line(capsys, [*plan, "--output", str(tmp_path / "o.jsonl"), "go"], "needs --input")
     _error_line(capsys, [*plan, "--input", str(src), "--output", "-", "go to the kitchen"], "not several")
-    _error_line(capsys, [*plan, "x" * (default_limits().max_chars + 1)], "--max-chars")
     _error_line(capsys, [*plan, "--max-chars", "0", "go"], "must be >= 1")
     _error_line(capsys, [*plan, "go\udcff"], "not valid UTF-8")
     assert not (tmp_path / "o.jsonl").exists() and regular.read_text(encoding="utf-8") == "x"
+
+
+def test_one_long_command_is_refused_with_the_limit(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["plan", "--env", ENV, "go to the kitchen " * 1000]) == 0
+    out = _strict_loads(capsys.readouterr().out)
+    assert out["actions"] == [] and "--max-chars" in out["reason"]
+    assert main(["plan", "--env", ENV, "go to the " + "z" * 9000, "--max-reason-chars", "100"]) == 0
+    assert "characters truncated" in _strict_loads(capsys.readouterr().out)["reason"]
 
 
 def test_output_through_a_symlink_replaces_its_target(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -381,3 +388,16 @@ def test_process_errors_are_one_line(tmp_path: Path) -> None:
         assert run.returncode == 2 and "Traceback" not in err, (args, err)
         last = err.strip().splitlines()[-1]  # argparse prints its usage lines first
         assert last.startswith(f"voiceplan {args[0]}: error: "), (args, err)
+
+
+def test_symlink_to_a_read_only_file_is_replaced_not_written_through(tmp_path: Path) -> None:
+    """How DVC links outputs to its cache (cache.type symlink): writing through would corrupt the cache."""
+    from voiceplan.io import write_text
+
+    cached, link = tmp_path / "cache_object", tmp_path / "out.json"
+    cached.write_text("cached\n", encoding="utf-8")
+    cached.chmod(0o444)
+    link.symlink_to(cached)
+    write_text(link, "new\n")
+    assert not link.is_symlink() and link.read_text(encoding="utf-8") == "new\n"
+    assert cached.read_text(encoding="utf-8") == "cached\n"

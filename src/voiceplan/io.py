@@ -9,7 +9,9 @@ file behind (SIGKILL runs no cleanup); `remove_stale_temps` deletes those whose 
 stage runner calls it when a stage starts, so `dvc checkout` does not stop on an unknown file.
 
 Targets are resolved first: a symlink is written through (its target is replaced), a directory or a
-non-regular file (device, FIFO) is refused with a clear error, and `-` means standard output.
+non-regular file (device, FIFO) is refused with a clear error, and `-` means standard output. One
+exception: a symlink to a read-only file is replaced itself, as before: that is how DVC links outputs to
+its cache (cache.type symlink; DVC keeps cache files read-only), and writing through would corrupt the cache.
 """
 from __future__ import annotations
 
@@ -49,6 +51,8 @@ def output_target(path: str | os.PathLike[str]) -> Path:
         raise OutputError(f"cannot write {os.fspath(path)}: it is a directory")
     if not stat.S_ISREG(mode):
         raise OutputError(f"cannot write {os.fspath(path)}: not a regular file (use - for standard output)")
+    if os.path.islink(path) and not mode & 0o222:  # e.g. a DVC cache link: replace the link, not the cache
+        return Path(os.path.realpath(Path(path).parent)) / Path(path).name
     return target
 
 

@@ -7,7 +7,7 @@ import sys
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
-from voiceplan.planners.base import PLANNERS, get_planner
+from voiceplan.planners.base import PLANNERS, PlanResult, get_planner
 from voiceplan.limits import Limits, default_limits, positive_int, truncate
 from voiceplan.planners.batch import plan_file
 
@@ -74,14 +74,16 @@ def run(args: argparse.Namespace) -> int:
         hypotheses = [args.command]
     else:
         raise ValueError("give a command, --input FILE or --audio FILE.wav")
-    longest = max((len(h) for h in hypotheses), default=0)
-    if longest > limits.max_chars:
-        raise ValueError(f"the command has {longest} characters, over the limit of {limits.max_chars} (--max-chars)")
     try:
         "".join(hypotheses).encode("utf-8")
     except UnicodeEncodeError:
         raise ValueError("the command is not valid UTF-8 text") from None
-    result = planner.plan(hypotheses, arena_semantic_map(arena))
+    longest = max((len(h) for h in hypotheses), default=0)
+    if longest > limits.max_chars:  # refused like a batch line over the limit: an empty plan saying why
+        result = PlanResult(reason=f"the command has {longest} characters, over the limit of {limits.max_chars} "
+                                   "(--max-chars)")
+    else:
+        result = planner.plan(hypotheses, arena_semantic_map(arena))
     out = {"actions": [a.to_dict() for a in result.actions]}
     if not result.actions:
         out["reason"] = truncate(result.reason or "no plan", limits.max_reason_chars)
