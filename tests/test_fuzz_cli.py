@@ -361,6 +361,9 @@ def test_simulate_empty_plans_warns_and_exits_1(examples_file: tuple[Path, list[
     _error_line(capsys, ["simulate", "--plans", str(plans), "--examples", str(tmp_path)], "directory")
     _error_line(capsys, ["simulate", "--plans", str(plans), "--examples", str(exs), "--output", str(tmp_path)],
                 "is a directory", code=2)
+    bad = tmp_path / "bad_examples.jsonl"
+    bad.write_bytes(exs.read_bytes().split(b"\n")[0] + b"\n\xff\xfe{}\n")
+    _error_line(capsys, ["simulate", "--plans", str(plans), "--examples", str(bad)], f"{bad}:2: not an example")
 
 
 # ----------------------------------------------------------------------------------------------------
@@ -382,7 +385,8 @@ def test_process_stdin_to_stdout() -> None:
 def test_process_errors_are_one_line(tmp_path: Path) -> None:
     for args in (["plan", "--env", str(tmp_path), "go"], ["noise", "--wer", "1e308", "go"],
                  ["simulate", "--plans", str(tmp_path), "--examples", str(tmp_path)],
-                 ["plan", "--env", ENV, "--input", str(tmp_path), "--output", "-"]):
+                 ["plan", "--env", ENV, "--input", str(tmp_path), "--output", "-"],
+                 ["plan", "--env", ENV, "--input", "-", "--output", "/dev/stdout"]):  # stdout: a pipe
         run = _cli(args)
         err = run.stderr.decode()
         assert run.returncode == 2 and "Traceback" not in err, (args, err)

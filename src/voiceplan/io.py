@@ -40,11 +40,10 @@ class OutputError(ValueError):
 
 def output_target(path: str | os.PathLike[str]) -> Path:
     """The regular file that writing to `path` replaces: symlinks resolved; directories and devices refused."""
-    target = Path(os.path.realpath(path))
     try:
-        mode = target.stat().st_mode
+        mode = os.stat(path).st_mode  # through symlinks: /dev/stdout may lead to a pipe with no usable path
     except FileNotFoundError:
-        return target
+        return Path(os.path.realpath(path))  # a new file (or a dangling link's target)
     except NotADirectoryError:
         raise OutputError(f"cannot write {os.fspath(path)}: a parent of it is a regular file, not a folder") from None
     if stat.S_ISDIR(mode):
@@ -53,7 +52,7 @@ def output_target(path: str | os.PathLike[str]) -> Path:
         raise OutputError(f"cannot write {os.fspath(path)}: not a regular file (use - for standard output)")
     if os.path.islink(path) and not mode & 0o222:  # e.g. a DVC cache link: replace the link, not the cache
         return Path(os.path.realpath(Path(path).parent)) / Path(path).name
-    return target
+    return Path(os.path.realpath(path))
 
 
 @contextmanager

@@ -25,20 +25,20 @@ def read_examples(path: str | os.PathLike[str]) -> list[Example]:
     """Examples from JSONL; a broken line is a clear error naming the file and line."""
     examples: list[Example] = []
     seen: set[str] = set()
-    with open(path, encoding="utf-8") as fh:
-        for lineno, line in enumerate(fh, 1):
-            if not line.strip():
-                continue
-            try:
-                ex = Example.model_validate_json(line)
-            except ValidationError as exc:
-                err = exc.errors()[0]
-                where = ".".join(str(p) for p in err["loc"])
-                raise ValueError(f"{path}:{lineno}: not an example record: {where}: {err['msg']}") from None
-            if ex.id in seen:
-                raise ValueError(f"{path}:{lineno}: duplicate example id {ex.id!r}")
-            seen.add(ex.id)
-            examples.append(ex)
+    for lineno, raw in enumerate(read_bytes(path).split(b"\n"), 1):
+        if not raw.strip():
+            continue
+        try:
+            ex = Example.model_validate_json(raw)
+        except ValidationError as exc:
+            err = exc.errors()[0]
+            where = ".".join(str(p) for p in err["loc"])
+            raise ValueError(f"{path}:{lineno}: not an example record: {where + ': ' if where else ''}"
+                             f"{err['msg']}") from None
+        if ex.id in seen:
+            raise ValueError(f"{path}:{lineno}: duplicate example id {ex.id!r}")
+        seen.add(ex.id)
+        examples.append(ex)
     return examples
 
 
