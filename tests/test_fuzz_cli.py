@@ -405,3 +405,11 @@ def test_symlink_to_a_read_only_file_is_replaced_not_written_through(tmp_path: P
     write_text(link, "new\n")
     assert not link.is_symlink() and link.read_text(encoding="utf-8") == "new\n"
     assert cached.read_text(encoding="utf-8") == "cached\n"
+
+
+@pytest.mark.parametrize("command", ["plan", "simulate"])
+def test_help_documents_the_exit_status(command: str, capsys: pytest.CaptureFixture[str]) -> None:
+    with pytest.raises(SystemExit) as exc:
+        main([command, "--help"])
+    assert exc.value.code == 0
+    assert "exit status: 0" in capsys.readouterr().out

@@ -6,6 +6,7 @@ line or a 20,000-word command costs minutes and megabytes of reason text. The de
 """
 from __future__ import annotations
 
+import argparse
 from dataclasses import dataclass, fields
 from functools import lru_cache
 
@@ -48,8 +49,6 @@ def truncate(text: str, limit: int) -> str:
 
 def positive_int(value: str) -> int:
     """argparse type: an integer >= 1."""
-    import argparse
-
     try:
         n = int(value)
     except ValueError:
