@@ -49,7 +49,7 @@ system-deps:
 	else echo "warning: espeak-ng not found; install it (e.g. sudo apt-get install espeak-ng) for speech"; fi
 
 params: setup
-	$(BIN)/python -m voiceplan.pipeline.params
+	$(BIN)/python -m voiceplan.runner.params
 
 repro: setup
 	$(BIN)/dvc repro

@@ -3,7 +3,7 @@ from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 import pytest
 
-from voiceplan.pipeline.params import compose_params
+from voiceplan.runner.params import compose_params
 
 
 def test_committed_params_match_conf(root):

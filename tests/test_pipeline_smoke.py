@@ -44,7 +44,7 @@ def smoke_repo(tmp_path_factory, root):
     env["PATH"] = f"{Path(sys.executable).parent}{os.pathsep}{env['PATH']}"
     env["MLFLOW_TRACKING_URI"] = f"sqlite:///{repo / 'mlflow.db'}"
     env.pop("DVC_ROOT", None)
-    _run([sys.executable, "-m", "voiceplan.pipeline.params", "profile=smoke"], repo, env)
+    _run([sys.executable, "-m", "voiceplan.runner.params", "profile=smoke"], repo, env)
     _run(["dvc", "repro"], repo, env)
     return repo, env
 

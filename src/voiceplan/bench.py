@@ -24,7 +24,7 @@ def machine() -> dict[str, Any]:
 
 def _dataset_examples(data_dir: Path) -> list:
     """Every ground-truth example the pipeline produced (the realistic simulator workload)."""
-    from voiceplan.pipeline.datasets import load_examples
+    from voiceplan.datasets.splits import load_examples
 
     files = sorted((data_dir / "commands").glob("*.jsonl")) + sorted((data_dir / "alfred").glob("*.jsonl"))
     return [e for f in files for e in load_examples(f)]

@@ -9,6 +9,7 @@ from typing import Any
 import yaml
 from pydantic import BaseModel, ConfigDict
 
+from voiceplan.paths import conf_dir
 from voiceplan.world.state import Location
 
 
@@ -93,17 +94,6 @@ class Arena(BaseModel):
         return [Location(name=loc.name, room=loc.room, placement=loc.placement, x=loc.x, y=loc.y, door=loc.door,
                          openable=loc.door, is_open=loc.name not in closed_doors)
                 for loc in self.locations]
-
-
-def conf_dir() -> Path:
-    """The project's `conf/` folder: $VOICEPLAN_CONF, else the nearest `conf/` above the cwd or this file."""
-    if os.environ.get("VOICEPLAN_CONF"):
-        return Path(os.environ["VOICEPLAN_CONF"])
-    for start in (Path.cwd(), Path(__file__).resolve()):
-        for parent in (start, *start.parents):
-            if (parent / "conf" / "env").is_dir():
-                return parent / "conf"
-    raise FileNotFoundError("cannot find the voiceplan conf/ folder; set VOICEPLAN_CONF")
 
 
 def load_arena(name_or_path: str | os.PathLike[str] | dict[str, Any]) -> Arena:

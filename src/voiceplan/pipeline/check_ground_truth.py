@@ -11,8 +11,8 @@ from typing import Any
 from omegaconf import DictConfig
 
 from voiceplan.io import write_json
-from voiceplan.pipeline.datasets import dataset_path, load_examples
-from voiceplan.pipeline.stage import StageError
+from voiceplan.datasets.splits import dataset_path, load_examples
+from voiceplan.runner.stage import StageError
 from voiceplan.tracking import tracked_run
 
 

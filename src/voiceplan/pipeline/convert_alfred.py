@@ -8,7 +8,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.alfred import AlfredSourceError, convert_split, dataset_split, locate_alfred, locate_layouts
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.pipeline.stage import StageError
+from voiceplan.runner.stage import StageError
 from voiceplan.tracking import tracked_run
 
 

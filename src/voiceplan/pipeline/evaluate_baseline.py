@@ -9,7 +9,7 @@ from omegaconf import DictConfig
 
 from voiceplan.evaluation import evaluate_planner
 from voiceplan.io import write_json
-from voiceplan.pipeline.datasets import dataset_path, load_examples, noisy_path, split_arena
+from voiceplan.datasets.splits import dataset_path, load_examples, noisy_path, split_arena
 from voiceplan.planners import Planner, get_planner
 from voiceplan.reporting.curves import wer_curves
 from voiceplan.reporting.tables import markdown_table, write_markdown

@@ -8,7 +8,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.asr.noise import NoiseModel, noise_summary
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.pipeline.datasets import dataset_path, load_examples, noisy_path
+from voiceplan.datasets.splits import dataset_path, load_examples, noisy_path
 from voiceplan.tracking import tracked_run
 
 

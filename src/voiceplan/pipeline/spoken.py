@@ -7,8 +7,8 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.pipeline.datasets import dataset_path, load_examples
-from voiceplan.pipeline.stage import StageError
+from voiceplan.datasets.splits import dataset_path, load_examples
+from voiceplan.runner.stage import StageError
 from voiceplan.tracking import tracked_run
 
 

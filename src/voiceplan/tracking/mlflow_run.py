@@ -12,7 +12,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from voiceplan.pipeline.paths import project_root, tracking_root
+from voiceplan.paths import project_root, tracking_root
 
 
 def tracking_uri(configured: str | None = None) -> str:

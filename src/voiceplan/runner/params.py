@@ -4,7 +4,7 @@ from __future__ import annotations
 import tempfile
 from pathlib import Path
 
-from voiceplan.pipeline.paths import project_root
+from voiceplan.paths import project_root
 
 
 def compose_params(output: Path | None = None, overrides: list[str] | None = None) -> str:

@@ -13,7 +13,7 @@ from typing import Any
 
 from omegaconf import DictConfig
 
-from voiceplan.pipeline.paths import project_root
+from voiceplan.paths import project_root
 
 log = logging.getLogger("voiceplan")
 

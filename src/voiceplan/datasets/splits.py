@@ -1,4 +1,5 @@
-"""Where each split's dataset file lives, and loading it."""
+"""Where each split's dataset files live (clean, noisy, spoken), and loading them: every stage and
+every evaluation finds a split's data here, from the composed config."""
 from __future__ import annotations
 
 from pathlib import Path
