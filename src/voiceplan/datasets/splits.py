@@ -34,3 +34,8 @@ def split_arena(cfg: DictConfig, split: str):
     if split in cfg.data.commands.splits:
         return load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
     return None
+
+
+def spoken_path(cfg: DictConfig, split: str) -> Path:
+    """The spoken sample of `split` (synthesised, then recognised: the spoken stage's output)."""
+    return Path(cfg.noise.spoken.out_dir) / f"{split}.jsonl"

@@ -1,0 +1,67 @@
+"""One planner over many evaluation points: build a planner per split once, plan, score, summarise.
+
+Every evaluation stage (the rule baseline, the LLM variants) calls `evaluate_points`; what differs
+between them is only the planner factory and the points.
+"""
+from __future__ import annotations
+
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from omegaconf import DictConfig
+
+from voiceplan.datasets.splits import load_examples
+from voiceplan.evaluation.points import EvalPoint
+from voiceplan.evaluation.run import evaluate_planner
+from voiceplan.planners.base import Planner
+
+# The overall metrics a report shows, in this order (those a planner's aggregate lacks are left out).
+REPORTED: tuple[str, ...] = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
+
+# split -> the planner for it (a split's arena decides the planner's map and vocabulary)
+PlannerFactory = Callable[[str], Planner]
+
+
+def summary(metrics: dict[str, Any]) -> dict[str, Any]:
+    """The reported overall metrics of an aggregate (`voiceplan.sim.aggregate`)."""
+    overall = metrics["overall"]
+    return {k: overall[k] for k in REPORTED if k in overall}
+
+
+@dataclass
+class PointResult:
+    """A point's outcome: the aggregated metrics, one plan record per example (`voiceplan plan` format)."""
+
+    point: EvalPoint
+    metrics: dict[str, Any]
+    records: list[dict[str, Any]]
+
+    @property
+    def summary(self) -> dict[str, Any]:
+        return summary(self.metrics)
+
+    @property
+    def row(self) -> dict[str, Any]:
+        """A flat table/plot row: the split, its WER level or spoken flag, the reported metrics."""
+        where: dict[str, Any] = {"split": self.point.split}
+        if self.point.wer is not None:
+            where["wer"] = self.point.wer
+        if self.point.spoken:
+            where["spoken"] = True
+        return {**where, **self.summary}
+
+
+def evaluate_points(factory: PlannerFactory, points: Sequence[EvalPoint], cfg: DictConfig,
+                    progress: bool = True) -> list[PointResult]:
+    """Score the planner `factory(split)` on every point, in order; each split's planner is built once."""
+    planners: dict[str, Planner] = {}
+    results = []
+    for point in points:
+        if point.split not in planners:
+            planners[point.split] = factory(point.split)
+        planner = planners[point.split]
+        records, metrics = evaluate_planner(planner, load_examples(point.path(cfg)),
+                                            desc=f"{planner.name} {point.label}", progress=progress)
+        results.append(PointResult(point, metrics, records))
+    return results
