@@ -3,8 +3,10 @@
 defaults:
   - env@arenas.seen: gpsr2018        # training arena
   - env@arenas.unseen: robocup2024   # generalisation arena
+  - splits: default
   - data: default
   - noise: default
+  - asr: base                         # the recogniser: base | tiny
   - model: smollm2
   - adaptation: lora_gcd
   - train: default

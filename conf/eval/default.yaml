@@ -1,2 +1,6 @@
-# Which splits each evaluation runs on.
-splits: [gpsr_train, egpsr_train, gpsr2024_seen, gpsr2024_unseen, alfred_train, alfred_valid_seen, alfred_valid_unseen]
+# What the evaluation stages score (voiceplan.evaluation): the clean splits listed here, the WER sweep of
+# noise.eval_splits, the spoken sample of noise.spoken.splits.
+splits: ${splits.all}
+baseline:                        # the evaluate_baseline stage
+  planner: rule                  # a name in voiceplan.planners.PLANNERS
+  title: Rule-based baseline     # heads reports/tables/baseline.md and the WER figure

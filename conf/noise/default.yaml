@@ -1,7 +1,7 @@
 # ASR error simulation (the paper's dataset expansion, Sec. IV.B).
 wer_levels: [0.0, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]   # eval copies of `eval_splits` at each level
-eval_splits: [gpsr2024_seen, gpsr2024_unseen]
-train_splits: [gpsr_train, egpsr_train, alfred_train]
+eval_splits: ${splits.test}
+train_splits: ${splits.train}
 train_wer: 0.1                                    # simple errors in the training data
 n_hypotheses: 4
 catastrophic_train: ${profile.sizes.catastrophic_train}   # training examples that must yield the empty plan
@@ -21,13 +21,9 @@ model:                     # voiceplan.asr.noise.NoiseModel
   cutoff_keep: 0.6
   cutoff_wer: 0.1
   first_at_target: true    # the best hypothesis carries the target WER too, like a real recogniser's
-spoken:                    # real speech: espeak-ng synthesis -> Whisper (faster-whisper, CPU int8)
-  splits: ${noise.eval_splits}
+spoken:                    # real speech: espeak-ng synthesis -> the recogniser of conf/asr
+  splits: ${splits.test}
   sample_size: ${profile.sizes.spoken_per_split}   # commands sampled per split
-  model: base              # tiny.en | base (packaged wheels) | a local CTranslate2 dir | a hub id
-  diverse: false           # true: the paper's diverse beam search (our implementation, ~5x slower on CPU)
-  diversity_penalty: 1.0   # Hamming penalty between beam groups (diverse only)
-  beams_per_group: 1
   snr_db: null             # null: clean synthesis; a number: added noise at that SNR (dB)
   noise_kind: white        # white | pink
   out_dir: ${paths.data}/spoken

@@ -10,6 +10,5 @@ profile:
     alfred_max_per_split: null
     catastrophic_train: 689
     spoken_per_split: 200
-noise:
-  spoken:
-    diverse: true           # as in the paper (Vijayakumar et al. diverse beam search)
+asr:
+  diverse: true           # as in the paper (Vijayakumar et al. diverse beam search)

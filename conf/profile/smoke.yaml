@@ -1,5 +1,8 @@
 # @package _global_
 # A handful of everything: the same code paths as `quick`, in seconds (used by `make test`).
+defaults:
+  - override /asr: tiny   # the small recogniser, plain beam search: seconds, not minutes
+
 profile:
   name: smoke
   sizes:
@@ -10,7 +13,3 @@ profile:
     alfred_max_per_split: 12     # null: every trajectory
     catastrophic_train: 6
     spoken_per_split: 2
-noise:
-  spoken:
-    model: tiny.en          # the small recogniser, plain beam search: seconds, not minutes
-    diverse: false

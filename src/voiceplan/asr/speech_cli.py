@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import argparse
+from typing import Any
 
 from voiceplan.asr.models import packaged_models
 
@@ -13,10 +14,13 @@ def register(subparsers: argparse._SubParsersAction) -> None:
         description="Transcribe a WAV file with Whisper; prints the hypotheses numbered from 0, likeliest first.",
     )
     tr.add_argument("file", metavar="FILE.wav", help="audio file (WAV, FLAC or OGG; any rate, mono or stereo)")
-    tr.add_argument("--model", default="tiny.en", help=f"{known}, a CTranslate2 model directory, or a hub id")
-    tr.add_argument("--diverse", action="store_true", help="diverse beam search (Vijayakumar et al. 2016)")
-    tr.add_argument("--diversity-penalty", type=float, default=1.0, help="Hamming diversity weight (with --diverse)")
-    tr.add_argument("--beam-size", type=int, default=5)
+    tr.add_argument("--asr", default="tiny", metavar="NAME",
+                    help="recogniser settings from conf/asr/NAME.yaml (tiny | base); the options below override them")
+    tr.add_argument("--model", help=f"{known}, a CTranslate2 model directory, or a hub id")
+    tr.add_argument("--diverse", action=argparse.BooleanOptionalAction, default=None,
+                    help="diverse beam search (Vijayakumar et al. 2016)")
+    tr.add_argument("--diversity-penalty", type=float, help="Hamming diversity weight (with --diverse)")
+    tr.add_argument("--beam-size", type=int)
     tr.add_argument("--num-hypotheses", type=int, default=4)
     tr.add_argument("--threads", type=int, default=2, help="CPU threads")
     tr.add_argument("--cache-dir", help="where assembled models are kept (default $VOICEPLAN_CACHE or ~/.cache/voiceplan)")
@@ -44,13 +48,42 @@ def _transcribe(args: argparse.Namespace) -> int:
         audio = read_audio(args.file)  # before loading a model: bad input fails fast
     except SpeechError as exc:
         raise RecognitionError(str(exc)) from None
+    asr = asr_settings(args.asr)
+    given = {"model": args.model, "beam_size": args.beam_size, "diverse": args.diverse,
+             "diversity_penalty": args.diversity_penalty}
+    asr.update({k: v for k, v in given.items() if v is not None})
     recognizer = Recognizer(
-        args.model, beam_size=args.beam_size, num_hypotheses=args.num_hypotheses, diverse=args.diverse,
-        diversity_penalty=args.diversity_penalty, cpu_threads=args.threads, cache_dir=args.cache_dir,
+        asr["model"], beam_size=int(asr["beam_size"]), num_hypotheses=args.num_hypotheses,
+        diverse=bool(asr["diverse"]), diversity_penalty=float(asr["diversity_penalty"]),
+        beams_per_group=int(asr["beams_per_group"]), cpu_threads=args.threads, cache_dir=args.cache_dir,
     )
     for i, text in enumerate(recognizer.transcribe_audio(audio, source=args.file).hypotheses):
         print(f"{i}. {text}")  # same numbering as `voiceplan noise`
     return 0
+
+
+def asr_settings(name: str) -> dict[str, Any]:
+    """The recogniser settings of conf/asr/`name`.yaml, composed as the pipeline composes them."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from hydra.errors import MissingConfigException
+    from omegaconf import OmegaConf
+
+    from voiceplan.paths import conf_dir
+
+    conf = conf_dir()
+    known = sorted(p.stem for p in (conf / "asr").glob("*.yaml"))
+    if name not in known:
+        raise ValueError(f"unknown recogniser settings {name!r}; known (conf/asr): {', '.join(known)}")
+    GlobalHydra.instance().clear()
+    try:
+        with initialize_config_dir(config_dir=str(conf.resolve()), version_base=None):
+            cfg = compose("config", overrides=[f"asr={name}"])
+    except MissingConfigException as exc:
+        raise ValueError(str(exc)) from None
+    finally:
+        GlobalHydra.instance().clear()
+    return OmegaConf.to_container(cfg.asr, resolve=True)
 
 
 def _speak(args: argparse.Namespace) -> int:

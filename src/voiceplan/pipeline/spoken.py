@@ -17,17 +17,18 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     from voiceplan.asr.speech import SpeechError, espeak_available
     from voiceplan.asr.spoken import transcribe_sample
 
-    spec = cfg.noise.spoken
+    spec, asr = cfg.noise.spoken, cfg.asr
     if not espeak_available():
         raise StageError("espeak-ng is not installed: `make setup` installs it on Debian as root, "
                          "else install it with your package manager (e.g. apt-get install espeak-ng)")
     metrics: dict[str, Any] = {}
-    with tracked_run("spoken", {"seed": cfg.seed, "noise.spoken": OmegaConf.to_container(spec, resolve=True)},
-                     cfg) as run_log:
+    params = {"seed": cfg.seed, "noise.spoken": OmegaConf.to_container(spec, resolve=True),
+              "asr": OmegaConf.to_container(asr, resolve=True)}
+    with tracked_run("spoken", params, cfg) as run_log:
         try:
-            recognizer = Recognizer(spec.model, diverse=bool(spec.diverse),
-                                    diversity_penalty=float(spec.diversity_penalty),
-                                    beams_per_group=int(spec.beams_per_group),
+            recognizer = Recognizer(asr.model, beam_size=int(asr.beam_size), diverse=bool(asr.diverse),
+                                    diversity_penalty=float(asr.diversity_penalty),
+                                    beams_per_group=int(asr.beams_per_group),
                                     num_hypotheses=int(cfg.noise.n_hypotheses))
         except SpeechError as exc:
             raise StageError(str(exc)) from None

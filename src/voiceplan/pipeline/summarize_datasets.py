@@ -11,18 +11,14 @@ from voiceplan.reporting.figures import bar_chart
 from voiceplan.reporting.tables import markdown_table, write_markdown
 from voiceplan.tracking import tracked_run
 
-# Table I's row order.
-SPLITS = ("gpsr_train", "egpsr_train", "gpsr2024_seen", "gpsr2024_unseen",
-          "alfred_train", "alfred_valid_seen", "alfred_valid_unseen")
-
 
 def run(cfg: DictConfig) -> dict[str, Any]:
     reports = Path(cfg.paths.reports)
     commands = read_json(reports / "datasets" / "commands.json")
     alfred = read_json(reports / "datasets" / "alfred.json")
     counts = {**{s: r["kept"] for s, r in commands.items()}, **{s: r["kept"] for s, r in alfred.items()}}
-    counts = {s: counts[s] for s in SPLITS if s in counts}
-    with tracked_run("summarize_datasets", {"profile": cfg.profile.name}, cfg) as run_log:
+    counts = {s: counts[s] for s in cfg.splits.all if s in counts}  # Table I's row order
+    with tracked_run("summarize_datasets", {"profile": cfg.profile.name, "splits.all": list(cfg.splits.all)}, cfg) as run_log:
         write_json(reports / "metrics" / "datasets.json", counts)
         write_json(reports / "plots" / "datasets.json",
                    [{"split": s, "examples": n} for s, n in counts.items()])
