@@ -1,6 +1,8 @@
 # The whole data flow. Each stage is a thin Hydra app (stages/) calling one library function;
 # params come from params.yaml, composed from conf/ (`dvc exp run` or `make params`).
 # Plots are declared once here (the files are stage outputs below); `dvc plots show` renders them.
+# Each stage lists as deps the voiceplan code it imports (tests/test_dvc_deps.py computes the import closure
+# of stages/<stage>.py and fails on a module no dep covers, or a src dep the stage never imports).
 plots:
   - datasets:
       template: bar_horizontal
@@ -19,9 +21,17 @@ stages:
     cmd: python stages/generate_commands.py --from-params
     deps:
       - stages/generate_commands.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/generate_commands.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/commands
       - src/voiceplan/arenas
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
       - src/voiceplan/plans
       - src/voiceplan/world
     params:
@@ -37,8 +47,20 @@ stages:
     cmd: python stages/convert_alfred.py --from-params
     deps:
       - stages/convert_alfred.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/convert_alfred.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/alfred
+      - src/voiceplan/arenas
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/world
     params:
       - seed
@@ -52,11 +74,21 @@ stages:
     cmd: python stages/summarize_datasets.py --from-params
     deps:
       - stages/summarize_datasets.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/summarize_datasets.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/figures.py
+      - src/voiceplan/reporting/tables.py
       - reports/datasets/commands.json
       - reports/datasets/alfred.json
     params:
       - profile.name
+      - splits.all
     metrics:
       - reports/metrics/datasets.json:
           cache: false
@@ -72,8 +104,21 @@ stages:
     cmd: python stages/check_ground_truth.py --from-params
     deps:
       - stages/check_ground_truth.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/check_ground_truth.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/world
       - data/commands
       - data/alfred
     params:
@@ -86,9 +131,23 @@ stages:
     cmd: python stages/inject_noise.py --from-params
     deps:
       - stages/inject_noise.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/inject_noise.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/asr/__init__.py
       - src/voiceplan/asr/noise.py
       - src/voiceplan/asr/phonetic.py
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/world
       - data/commands
       - data/alfred
     params:
@@ -104,10 +163,25 @@ stages:
     cmd: python stages/evaluate_baseline.py --from-params
     deps:
       - stages/evaluate_baseline.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate_baseline.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/evaluation
-      - src/voiceplan/planners
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      # the rule planner loads the generators through commands.vocabulary: removed by the commands refactor
+      - src/voiceplan/commands
       - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
       - data/commands
       - data/alfred
       - data/noisy
@@ -117,6 +191,7 @@ stages:
       - noise.wer_levels
       - noise.eval_splits
       - noise.spoken.splits
+      - eval.baseline
     metrics:
       - reports/metrics/baseline.json:
           cache: false
@@ -138,17 +213,35 @@ stages:
     cmd: python stages/spoken.py --from-params
     deps:
       - stages/spoken.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/spoken.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/asr/__init__.py
       - src/voiceplan/asr/speech.py
       - src/voiceplan/asr/recognize.py
       - src/voiceplan/asr/diverse_beam.py
       - src/voiceplan/asr/models.py
+      - src/voiceplan/asr/models.yaml
       - src/voiceplan/asr/spoken.py
+      - src/voiceplan/asr/noise.py
+      - src/voiceplan/asr/phonetic.py
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/world
       - data/commands
     params:
       - seed
       - noise.n_hypotheses
       - noise.spoken
+      - asr
     outs:
       - data/spoken
     metrics:
