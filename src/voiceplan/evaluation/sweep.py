@@ -19,6 +19,8 @@ from voiceplan.planners.base import Planner
 # The overall metrics a report shows, in this order (those a planner's aggregate lacks are left out).
 REPORTED: tuple[str, ...] = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
 
+_MAKER = {"clean": "generate_commands / convert_alfred", "wer": "inject_noise", "spoken": "spoken"}
+
 # split -> the planner for it (a split's arena decides the planner's map and vocabulary)
 PlannerFactory = Callable[[str], Planner]
 
@@ -54,14 +56,19 @@ class PointResult:
 
 def evaluate_points(factory: PlannerFactory, points: Sequence[EvalPoint], cfg: DictConfig,
                     progress: bool = True) -> list[PointResult]:
-    """Score the planner `factory(split)` on every point, in order; each split's planner is built once."""
+    """Score the planner `factory(split)` on every point, in order; each split's planner is built once.
+
+    A point whose dataset file is missing stops the sweep with a FileNotFoundError naming the point."""
     planners: dict[str, Planner] = {}
     results = []
     for point in points:
         if point.split not in planners:
             planners[point.split] = factory(point.split)
         planner = planners[point.split]
-        records, metrics = evaluate_planner(planner, load_examples(point.path(cfg)),
+        path = point.path(cfg)
+        if not path.exists():
+            raise FileNotFoundError(f"{point.label}: {path} is missing (made by the {_MAKER[point.kind]} stage)")
+        records, metrics = evaluate_planner(planner, load_examples(path),
                                             desc=f"{planner.name} {point.label}", progress=progress)
         results.append(PointResult(point, metrics, records))
     return results

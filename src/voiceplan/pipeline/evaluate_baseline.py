@@ -9,6 +9,7 @@ from omegaconf import DictConfig
 from voiceplan.datasets.splits import split_arena
 from voiceplan.evaluation import configured_points, evaluate_points, write_reports
 from voiceplan.planners import Planner, get_planner
+from voiceplan.runner.stage import StageError
 from voiceplan.tracking import tracked_run
 
 
@@ -21,7 +22,10 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         return get_planner(spec.planner, split_arena(cfg, split))
 
     with tracked_run("evaluate_baseline", params, cfg) as run_log:
-        results = evaluate_points(planner_for, configured_points(cfg), cfg)
+        try:
+            results = evaluate_points(planner_for, configured_points(cfg), cfg)
+        except FileNotFoundError as exc:
+            raise StageError(str(exc)) from None
         report = write_reports(results, cfg.paths.reports, "baseline", spec.title)
         run_log.metrics_from(report.spoken, "spoken.")
         run_log.metrics_from(report.clean_summaries())
