@@ -2,7 +2,6 @@
 from __future__ import annotations
 
 import argparse
-from typing import Any
 
 from voiceplan.asr.models import packaged_models
 
@@ -42,6 +41,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 def _transcribe(args: argparse.Namespace) -> int:
     from voiceplan.asr.recognize import RecognitionError, Recognizer
+    from voiceplan.asr.settings import asr_settings
     from voiceplan.asr.speech import SpeechError, read_audio
 
     try:
@@ -60,30 +60,6 @@ def _transcribe(args: argparse.Namespace) -> int:
     for i, text in enumerate(recognizer.transcribe_audio(audio, source=args.file).hypotheses):
         print(f"{i}. {text}")  # same numbering as `voiceplan noise`
     return 0
-
-
-def asr_settings(name: str) -> dict[str, Any]:
-    """The recogniser settings of conf/asr/`name`.yaml, composed as the pipeline composes them."""
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-    from hydra.errors import MissingConfigException
-    from omegaconf import OmegaConf
-
-    from voiceplan.paths import conf_dir
-
-    conf = conf_dir()
-    known = sorted(p.stem for p in (conf / "asr").glob("*.yaml"))
-    if name not in known:
-        raise ValueError(f"unknown recogniser settings {name!r}; known (conf/asr): {', '.join(known)}")
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(conf.resolve()), version_base=None):
-            cfg = compose("config", overrides=[f"asr={name}"])
-    except MissingConfigException as exc:
-        raise ValueError(str(exc)) from None
-    finally:
-        GlobalHydra.instance().clear()
-    return OmegaConf.to_container(cfg.asr, resolve=True)
 
 
 def _speak(args: argparse.Namespace) -> int:

@@ -20,7 +20,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--input", help="JSONL: {id, command} or {id, hypotheses} per line (optional 'map')")
     p.add_argument("--output", help="JSONL to write: {id, actions, reason?} per line")
     p.add_argument("--audio", help="a WAV file: transcribed to four hypotheses first")
-    p.add_argument("--asr-model", default="tiny.en", help="recognizer for --audio (tiny.en, base, or a path)")
+    p.add_argument("--asr", default="tiny", metavar="NAME", help="recogniser settings for --audio: conf/asr/NAME.yaml")
+    p.add_argument("--asr-model", help="recogniser model for --audio, overriding --asr's (tiny.en, base, or a path)")
     p.set_defaults(func=run)
 
 
@@ -35,8 +36,12 @@ def run(args: argparse.Namespace) -> int:
         return 0
     if args.audio:
         from voiceplan.asr.recognize import Recognizer
+        from voiceplan.asr.settings import asr_settings
 
-        hypotheses = Recognizer(model=args.asr_model).transcribe(args.audio)
+        asr = asr_settings(args.asr)
+        hypotheses = Recognizer(model=args.asr_model or asr["model"], beam_size=int(asr["beam_size"]),
+                                diverse=bool(asr["diverse"]), diversity_penalty=float(asr["diversity_penalty"]),
+                                beams_per_group=int(asr["beams_per_group"])).transcribe(args.audio)
     elif args.command is not None:
         hypotheses = [args.command]
     else:
