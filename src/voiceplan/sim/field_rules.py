@@ -2,6 +2,7 @@
 `field_rules.yaml` beside the simulator: data a reader checks against docs/actions.md, not code."""
 from __future__ import annotations
 
+from collections.abc import Mapping
 from importlib import resources
 from typing import Any
 
@@ -9,20 +10,28 @@ import yaml
 
 from voiceplan.plans.schema import ACTION_NAMES, FIELDS
 
+_KEYS = {"required", "optional", "object_or_person"}
 
-def _load() -> dict[str, dict[str, Any]]:
-    with resources.files("voiceplan.sim").joinpath("field_rules.yaml").open(encoding="utf-8") as fh:
-        rules = yaml.safe_load(fh)
+
+def check_rules(rules: Mapping[str, Mapping[str, Any]]) -> Mapping[str, Mapping[str, Any]]:
+    """`rules` if they name exactly the schema's actions, with known keys and fields; else ValueError."""
     if set(rules) != set(ACTION_NAMES):
-        raise ValueError(f"field_rules.yaml must list exactly the schema's actions; "
-                         f"missing {sorted(set(ACTION_NAMES) - set(rules))}, unknown {sorted(set(rules) - set(ACTION_NAMES))}")
+        raise ValueError(f"field rules must list exactly the schema's actions; missing "
+                         f"{sorted(set(ACTION_NAMES) - set(rules))}, unknown {sorted(set(rules) - set(ACTION_NAMES))}")
     for action, rule in rules.items():
-        unknown = set(rule) - {"required", "optional", "object_or_person"}
+        unknown = set(rule) - _KEYS
         fields = {*rule.get("required", ()), *rule.get("optional", ())}
         if unknown or not fields <= set(FIELDS):
-            raise ValueError(f"field_rules.yaml, {action}: unknown keys {sorted(unknown)} "
+            raise ValueError(f"field rules of {action}: unknown keys {sorted(unknown)} "
                              f"or fields {sorted(fields - set(FIELDS))}")
+        if set(rule.get("required", ())) & set(rule.get("optional", ())):
+            raise ValueError(f"field rules of {action}: a field is both required and optional")
     return rules
+
+
+def _load() -> Mapping[str, Mapping[str, Any]]:
+    with resources.files("voiceplan.sim").joinpath("field_rules.yaml").open(encoding="utf-8") as fh:
+        return check_rules(yaml.safe_load(fh))
 
 
 _RULES = _load()
