@@ -16,7 +16,7 @@ from omegaconf import OmegaConf
 from repo_copy import copy_checkout
 
 from voiceplan.io import atomic_path, remove_stale_temps
-from voiceplan.pipeline.stage import clean_stale_outputs
+from voiceplan.runner.stage import clean_stale_outputs
 
 pytestmark = pytest.mark.xdist_group("repro")
 OUTS = ("data/commands", "reports/datasets/commands.json")
@@ -68,7 +68,7 @@ def repo(tmp_path_factory: pytest.TempPathFactory, root: Path) -> Path:
 @pytest.mark.slow
 def test_sigkill_mid_write_is_reported_and_repaired(repo: Path, monkeypatch: pytest.MonkeyPatch) -> None:
     env = _env(repo)
-    _run([sys.executable, "-m", "voiceplan.pipeline.params", "profile=smoke"], repo, env)
+    _run([sys.executable, "-m", "voiceplan.runner.params", "profile=smoke"], repo, env)
     _run(["dvc", "repro", "generate_commands"], repo, env)
     before = _hashes(repo)
     assert len(before) == 5

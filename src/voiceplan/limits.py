@@ -24,7 +24,7 @@ class Limits:
 @lru_cache(maxsize=1)
 def default_limits() -> Limits:
     """conf/limits/default.yaml when the conf/ folder is found, else the built-in values above."""
-    from voiceplan.arenas.model import conf_dir
+    from voiceplan.paths import conf_dir
 
     try:
         path = conf_dir() / "limits" / "default.yaml"

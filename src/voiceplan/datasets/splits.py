@@ -1,4 +1,5 @@
-"""Where each split's dataset file lives, and loading it."""
+"""Where each split's dataset files live (clean, noisy, spoken), and loading them: every stage and
+every evaluation finds a split's data here, from the composed config."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -33,3 +34,8 @@ def split_arena(cfg: DictConfig, split: str):
     if split in cfg.data.commands.splits:
         return load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
     return None
+
+
+def spoken_path(cfg: DictConfig, split: str) -> Path:
+    """The spoken sample of `split` (synthesised, then recognised: the spoken stage's output)."""
+    return Path(cfg.noise.spoken.out_dir) / f"{split}.jsonl"

@@ -19,7 +19,7 @@ from typing import Any
 from omegaconf import DictConfig
 
 from voiceplan.io import remove_stale_temps
-from voiceplan.pipeline.paths import project_root
+from voiceplan.paths import project_root
 
 log = logging.getLogger("voiceplan")
 
