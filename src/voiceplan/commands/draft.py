@@ -19,7 +19,7 @@ from voiceplan.commands.places import destinations, in_scope
 from voiceplan.commands.registry import Sample, TaskContext
 from voiceplan.commands.scene import Scene
 from voiceplan.commands.templates import Templates, is_vocabulary_field, missing_words, render
-from voiceplan.commands.words import place_phrase, pronouns
+from voiceplan.commands.words import place_phrase, pronouns, spoken_possessive
 from voiceplan.language.refs import person_matches
 from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans import steps
@@ -128,9 +128,9 @@ class Draft(Scene):
         return unused_name(self.builder)
 
     def topic(self) -> str:
-        """Something to tell, set as slot/word `topic`."""
+        """Something to tell, set as slot `topic` (canonical) and word (possessive with or without apostrophe)."""
         topic = self.rng.choice(vocabulary()["tell_topics"])
-        self.set("topic", topic)
+        self.set("topic", topic, spoken_possessive(self.rng, topic))
         return topic
 
     # objects -----------------------------------------------------------------------------------------

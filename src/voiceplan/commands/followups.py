@@ -10,6 +10,7 @@ from voiceplan.commands.objects import ObjRef, object_matches
 from voiceplan.commands.people import who_phrase
 from voiceplan.commands.scene import Scene
 from voiceplan.commands.templates import render
+from voiceplan.commands.words import spoken_possessive
 from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR, Action
 from voiceplan.plans.steps import a, deliver_to_operator, go, say_to
@@ -28,7 +29,7 @@ class Followup:
 
 
 PERSON_FOLLOWUPS: dict[str, list[str]] = {
-    "tell": ["tell them {topic}", "say {topic} to them"],
+    "tell": ["tell them {topic}", "say {topic} to them", "{v_tell} {topic}"],
     "answer": ["{v_answer} their {w_question_nouns}", "{v_answer} a {w_question_nouns}"],
     "follow": ["{v_follow} them"],
     "follow_to": ["{v_follow} them to the {dest}"],
@@ -48,7 +49,7 @@ def person_followup(scene: Scene, person_var: str, person: Person) -> Followup:
     template = rng.choice(PERSON_FOLLOWUPS[kind])
     if kind == "tell":
         topic = rng.choice(vocabulary()["tell_topics"])
-        return Followup(render(rng, template, topic=topic), say_to(person_var, topic),
+        return Followup(render(rng, template, topic=spoken_possessive(rng, topic)), say_to(person_var, topic),
                         [Told(person=person.id, text=topic)], {"action": "tell", "topic": topic})
     if kind == "answer":
         return Followup(render(rng, template), [a("answer_question", person=person_var)],

@@ -13,10 +13,11 @@ from voiceplan.commands.builder import NotExecutable
 from voiceplan.commands.followups import object_followup, person_followup
 from voiceplan.commands.followups import template_count as _followup_template_count
 from voiceplan.commands.objects import ObjRef, metric, object_matches
-from voiceplan.commands.people import Who, unused_name, who_phrase
+from voiceplan.commands.people import Who, unused_name, who_phrase, who_plural
 from voiceplan.commands.registry import Sample, TaskContext, task
 from voiceplan.commands.scene import Scene
 from voiceplan.commands.templates import count_templates
+from voiceplan.commands.words import spoken_possessive
 from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR
 from voiceplan.plans.steps import (
@@ -43,14 +44,15 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
              "{v_go} the {source} {then} {v_take} {obj} and {follow}"],
     },
     "find_person_then": {
-        "find": ["{v_find} {who} {then} {follow}",
-                 "{v_go} the {room} {then} {v_find} {who_here} and {follow}"],
-        "meet": ["{v_meet} {who} {then} {follow}",
-                 "{v_go} the {room} {then} {v_meet} {who_here} and {follow}"],
+        "find": ["{v_find} {who} {then} {follow}"],
+        "meet": ["{v_meet} {who} {then} {follow}"],
+        # the official "go to a room or location, then find / meet someone there": {place} is either
+        "go_find": ["{v_go} the {place} {then} {v_find} {who_here} and {follow}"],
+        "go_meet": ["{v_go} the {place} {then} {v_meet} {who_here} and {follow}"],
     },
     "find_object_then": {
-        "": ["{v_find} {obj} in the {room} {then} {v_take} it and {follow}",
-             "{v_go} the {room} {then} {v_find} {obj} and {v_take} it and {follow}"],
+        "": ["{v_find} {obj} in the {room} {then} {v_take} it and {follow}"],
+        "go": ["{v_go} the {place} {then} {v_find} {obj} and {v_take} it and {follow}"],
     },
     "count_objects": {
         "": ["{v_count} {category} there are on the {place}",
@@ -60,7 +62,9 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     "count_people": {
         "": ["{v_count} people are {desc} in the {room}",
              "{v_count} people in the {room} are {desc}",
-             "{v_go} the {room} {then} {v_count} people are {desc} there"],
+             "{v_go} the {room} {then} {v_count} people are {desc} there",
+             "{v_count} {persons} are in the {room}",
+             "{v_go} the {room} {then} {v_count} {persons} are there"],
     },
     "count_clothing": {
         "": ["{v_count} people in the {room} are wearing {clothes}",
@@ -100,6 +104,9 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     "greet_person": {
         "": ["{v_greet} {who} {then} {follow}",
              "{v_go} the {room} {then} {v_greet} {who_here} and {follow}"],
+        # "introduce yourself to ...": the greeting is dialogue.introduce_yourself, not "hello"
+        "introduce": ["{v_introduce_yourself} {who} {then} {follow}",
+                      "{v_go} the {room} {then} {v_introduce_yourself} {who_here} and {follow}"],
     },
     "meet_then_find": {
         "": ["{v_meet} {name} at the {source} {then} {v_find} them in the {room}",
@@ -168,15 +175,18 @@ def take_object(ctx: TaskContext) -> Sample:
 @task(FAMILY, "find_object_then")
 def find_object_then(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
-    room = scene.pick(scene.object_rooms(), "room with placements")
+    variant = ctx.rng.choice(sorted(TEMPLATES["find_object_then"]))
+    # "find X in the kitchen": a room; "go to the kitchen / the desk, then find X": a room or a placement
+    key = "place" if variant == "go" else "room"
+    where = scene.pick(scene.object_rooms() + (scene.placements() if variant == "go" else []), "place with objects")
     ref = scene.new_object_ref()
-    obj = scene.place_object(room, ref)
-    steps, var = fetch(scene.vars, room, ref.ref)
+    obj = scene.place_object(where, ref)
+    steps, var = fetch(scene.vars, where, ref.ref)
     follow = object_followup(scene, var, ref, obj.location)
-    return scene.sample("find_object_then", _template(scene, "find_object_then"),
-                        {"object": ref.ref, "room": room, "followup": follow.frame},
+    return scene.sample("find_object_then", _template(scene, "find_object_then", variant),
+                        {"object": ref.ref, key: where, "followup": follow.frame},
                         steps + follow.steps, [FoundObject(object=ref.ref)] + follow.goals,
-                        obj=ref.phrase, room=room, follow=follow.phrase)
+                        obj=ref.phrase, **{key: where}, follow=follow.phrase)
 
 
 @task(FAMILY, "bring_me")
@@ -196,23 +206,27 @@ def bring_me(ctx: TaskContext) -> Sample:
 def find_person_then(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     variant = ctx.rng.choice(sorted(TEMPLATES["find_person_then"]))
-    room = scene.pick(scene.person_rooms(), "room with people")
-    who, person, steps, var = scene.meet_who(room, ("name",) if variant == "meet" else GESTURE_OR_POSE)
+    go_first = variant.startswith("go_")
+    where = scene.pick(_person_places(scene) if go_first else scene.person_rooms(), "place with people")
+    who, person, steps, var = scene.meet_who(where, ("name",) if variant.endswith("meet") else GESTURE_OR_POSE)
     follow = person_followup(scene, var, person)
     return scene.sample("find_person_then", _template(scene, "find_person_then", variant),
-                        {"room": room, "person": who.frame(), "followup": follow.frame},
+                        {"place" if go_first else "room": where, "person": who.frame(), "followup": follow.frame},
                         steps + follow.steps, [FoundPerson(person=person.id)] + follow.goals,
-                        room=room, **scene.who_words(who, room), follow=follow.phrase)
+                        **{"place" if go_first else "room": where}, **scene.who_words(who, where),
+                        follow=follow.phrase)
 
 
 @task(FAMILY, "greet_person")
 def greet_person(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     room = scene.pick(scene.person_rooms(), "room with people")
+    variant = ctx.rng.choice(sorted(TEMPLATES["greet_person"]))
     who, person, steps, var = scene.meet_who(room, ("name", "clothing"))
     follow = person_followup(scene, var, person)
-    hello = vocabulary()["dialogue"]["greeting"]
-    return scene.sample("greet_person", _template(scene, "greet_person"),
+    dialogue = vocabulary()["dialogue"]
+    hello = dialogue["introduce_yourself"] if variant == "introduce" else dialogue["greeting"]
+    return scene.sample("greet_person", _template(scene, "greet_person", variant),
                         {"room": room, "person": who.frame(), "followup": follow.frame},
                         steps + say_to(var, hello) + follow.steps,
                         [Told(person=person.id, text=hello)] + follow.goals,
@@ -228,7 +242,7 @@ def tell_topic(ctx: TaskContext) -> Sample:
     return scene.sample("tell_topic", _template(scene, "tell_topic"),
                         {"room": room, "person": who.frame(), "topic": topic},
                         steps + say_to(var, topic), [Told(person=person.id, text=topic)],
-                        topic=topic, room=room, **scene.who_words(who, room))
+                        topic=spoken_possessive(ctx.rng, topic), room=room, **scene.who_words(who, room))
 
 
 @task(FAMILY, "answer_question")
@@ -335,7 +349,8 @@ def count_people(ctx: TaskContext) -> Sample:
     who = scene.new_who(GESTURE_OR_POSE)
     _place_crowd(scene, room, who)
     return _count_sample(scene, "count_people", room, "person", who.info, True,
-                         {"room": room, "person": who.frame()}, room=room, desc=who.value or "")
+                         {"room": room, "person": who.frame()}, room=room, desc=who.value or "",
+                         persons=who_plural(who, ctx.rng.choice(["persons", "people"])))
 
 
 @task(FAMILY, "count_clothing")

@@ -79,6 +79,14 @@ class Who:
         return f"people {self.value}" if self.value else "people"
 
 
+def who_plural(who: Who, noun: str = "persons") -> str:
+    """The plural of a gesture or pose description, as the 2024 generator counts them: "waving persons",
+    "persons raising their left arm", "sitting persons" (`noun` "people" gives "waving people")."""
+    if not who.value:
+        return noun
+    return f"{who.value} {noun}" if " " not in who.value else f"{noun} {who.value}"
+
+
 def unused_name(builder: WorldBuilder) -> str:
     """A random arena name nobody in the world has yet (a name then singles one person out)."""
     return builder.random_name({p.name for p in builder.people if p.name})
@@ -121,4 +129,4 @@ def who_phrase(rng: random.Random, who: Who, where: str = "", determiner: str | 
     return rng.choice(forms)
 
 
-__all__ = ["Who", "sample_who", "unused_name", "who_phrase"]
+__all__ = ["Who", "sample_who", "unused_name", "who_phrase", "who_plural"]

@@ -1,6 +1,8 @@
 """Word forms the templates speak around arena words: articles, place phrases, pronouns."""
 from __future__ import annotations
 
+import random
+
 from voiceplan.arenas.model import Arena
 from voiceplan.world.state import Person
 
@@ -8,6 +10,15 @@ from voiceplan.world.state import Person
 def article(phrase: str) -> str:
     """The phrase with its indefinite article: `a coke`, `an apple`, `an orange t shirt`."""
     return ("an " if phrase[:1].lower() in "aeiou" else "a ") + phrase
+
+
+def spoken_possessive(rng: random.Random, phrase: str) -> str:
+    """The phrase as an operator may say or write it: "your team's name" or, as the official 2024
+    generator prints it, "your teams name". The plan keeps the canonical spelling; phrases without a
+    possessive are returned as they are, without a random draw."""
+    if "'s " not in phrase and not phrase.endswith("'s"):
+        return phrase
+    return phrase if rng.random() < 0.5 else phrase.replace("'s", "s")
 
 
 def place_phrase(arena: Arena, where: str) -> str:
@@ -30,4 +41,4 @@ def pronouns(person: Person, arena: Arena | None = None) -> dict[str, str]:
     return {"pron": "them", "poss": "their", "subj_is": "they are"}
 
 
-__all__ = ["article", "place_phrase", "pronouns"]
+__all__ = ["article", "place_phrase", "pronouns", "spoken_possessive"]

@@ -78,6 +78,8 @@ rules:
     - "people <pdesc>"
     - "info=@desc_word people"
     - "info=@gender_plural"
+    - "persons <pdesc>"                # the 2024 generator's plural: "persons raising their left arm"
+    - "info=@desc_word persons"        # "waving persons", "sitting persons"
     - "people"
   place_verb:
     - "$place"
@@ -143,6 +145,7 @@ clauses:
   tell_topic:
     - "$tell topic=@topic to to=<recipient>"
     - "tell to=<recipient> topic=@topic"
+    - {form: "$tell topic=@topic", set: {to: {pronoun: true}}}   # "find Angel and tell the time": to them
   answer:
     - "$answer the $question_nouns of who=<who>"
     - {form: "$answer (<poss> | a) $question_nouns", set: {who: {pronoun: true}}}
