@@ -54,7 +54,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     },
     "count_objects": {
         "at": ["{v_count} {objects} there are on the {source}",
-               "{v_go} the {source}, count the {objects}, and tell me how many there are"],
+               "{v_go} the {source}, count the {objects}, and tell me how many there are",
+               "count the {objects} on the {source} and {v_report} me"],
         "room": ["{v_count} {objects} there are in the {room}",
                  "{v_go} the {room} and {v_count} {objects} there are"],
     },

@@ -28,6 +28,13 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
                   "{v_go} the {room} and {v_count} {group} are there"],
         "locate": ["{v_find} {who} {in_where}",
                    "{v_go} the {where} and {v_find} {who}"],
+        # the official "$talk to $whowhere" / "$findp in the room and $talk": tell something or answer
+        "talk": ["{v_tell} {topic} to {who} {in_where}",
+                 "{v_find} {who} {in_where} and {v_tell} {topic}",
+                 "{v_go} the {where}, {v_find} {who}, and {v_tell} {topic}"],
+        "answer": ["{v_answer} a {w_question_nouns} to {who} {in_where}",
+                   "{v_find} {who} {in_where} and {v_answer} a {w_question_nouns}",
+                   "{v_go} the {where}, {v_find} {who}, and {v_answer} a {w_question_nouns}"],
     },
     "find_objects": {
         "find_room": ["{v_find} {object} in the {room}",
@@ -38,6 +45,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "count_room": ["{v_count} {objects} there are in the {room}"],
         "superlative_at": ["tell me which is the {superlative} {object} on the {source}",
                            "tell me what the {superlative} {object} on the {source} is",
+                           "tell me what's the {superlative} {object} on the {source}",
                            "{v_find} the {superlative} {object} on the {source} and tell me what it is"],
         "superlative_room": ["tell me which is the {superlative} {object} in the {room}"],
     },
@@ -129,6 +137,12 @@ def find_people(ctx: TaskContext) -> Sample:
         recipes.describe_and_tell(d, person, var, "pose")
     elif v == "count":
         recipes.count_people(d)
+    elif v == "talk":
+        person, var, _ = d.meet(d.rng.choice(["name", "desc"]))
+        recipes.tell_person_topic(d, person, var, d.topic())
+    elif v == "answer":
+        person, var, _ = d.meet(d.rng.choice(["name", "desc"]))
+        recipes.answer(d, person, var)
     else:  # locate
         person, _, _ = d.meet(d.rng.choice(["name", "desc"]))
         recipes.found(d, person)

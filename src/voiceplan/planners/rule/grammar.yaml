@@ -117,6 +117,7 @@ clauses:
     - "$count what=@category [there] are <place_phrase>"
     - "$count what=@category there are"
     - "count the what=@category [<place_phrase>] and tell me how many there are"
+    - "count the what=@category [<place_phrase>] and $report me"
   count_people:
     - "$count <group> [there] are [<place_phrase>] [there]"
     - "$count people [there] are <pdesc> [<place_phrase>] [there]"
@@ -136,6 +137,7 @@ clauses:
   tell_object:                         # find an object by a property, tell the operator which it is
     - "tell me (what is | which is) the obj=<object_core> (<place_phrase> | there)"
     - "tell me what the obj=<object_core> <place_phrase> is"
+    - "tell me whats the obj=<object_core> (<place_phrase> | there)"   # "what's", apostrophe normalised away
     - "tell me the name of the obj=<object_core> <place_phrase>"
     - {form: "tell me what it is", set: {obj: {it: true}}}
   ask_name:
@@ -148,6 +150,7 @@ clauses:
     - {form: "$tell topic=@topic", set: {to: {pronoun: true}}}   # "find Angel and tell the time": to them
   answer:
     - "$answer the $question_nouns of who=<who>"
+    - "$answer a $question_nouns to who=<who>"     # GPSR "answer a question to the person at the desk"
     - {form: "$answer (<poss> | a) $question_nouns", set: {who: {pronoun: true}}}
   follow:
     - {form: "$follow me [to the dest=@place]", set: {who: {operator: true}}}
