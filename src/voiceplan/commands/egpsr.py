@@ -24,7 +24,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "superlative_me": ["{w_bring_me} the {superlative} {object} from the {source}",
                            "{v_go} the {source}, {v_take} the {superlative} {object}, and {v_bring} it to me"],
         "superlative_place": ["{v_take} the {superlative} {object} from the {source} "
-                              "and {v_place} it on the {destination}"],
+                              "and {v_place} it on the {destination}",
+                              "{v_carry} the {superlative} {object} from the {source} to the {destination}"],
         "category_me": ["{w_bring_me} {object} from the {source}"],
     },
     "store": {

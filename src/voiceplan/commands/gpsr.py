@@ -76,7 +76,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "to_me": ["{w_bring_me} {object}",
                   "{v_take} {object} and {v_bring} it to me"],
         "to_place": ["{v_take} {object} and {v_place} it on the {destination}",
-                     "{v_place} {object} on the {destination}"],
+                     "{v_place} {object} on the {destination}",
+                     "{v_carry} {object} to the {destination}"],
         "find": ["{v_find} {object}"],
         "something": ["{w_bring_me} something from the {source}",
                       "{v_take} an object from the {source} and {v_bring} it to me"],
@@ -85,7 +86,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     "deliver": {
         "place": ["{v_take} {object} from the {source} and {v_place} it on the {destination}",
                   "{v_place} {object} from the {source} on the {destination}",
-                  "{v_go} the {source}, {v_take} {object}, and {v_place} it on the {destination}"],
+                  "{v_go} the {source}, {v_take} {object}, and {v_place} it on the {destination}",
+                  "{v_carry} {object} from the {source} to the {destination}"],
         "me": ["{w_bring_me} {object} from the {source}",
                "{v_take} {object} from the {source} and {v_bring} it to me",
                "{v_go} the {source}, {v_take} {object}, and {v_bring} it to me"],
@@ -109,6 +111,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "offer": ["{v_offer} {thing} to {who} {in_where}",
                   "{v_find} {who} {in_where} and {v_offer} {pron} {thing}"],
         "introduce": ["{v_introduce} {who} {in_where} to {who2} {in_where2}",
+                      "{v_meet} {who} {in_where} and {v_introduce} {pron} to {who2} {in_where2}",
                       "{v_meet} {who} {in_where}, {v_guide} {pron} to the {where2}, "
                       "and {v_introduce} {pron} to {who2}"],
         "introduce_self": ["{v_introduce} yourself to {who} {in_where}",

@@ -27,6 +27,7 @@ verbs:
   # the 2024 generator's fourth greeting verb: the robot then says dialogue.introduce_yourself
   introduce_yourself: [introduce yourself to]
   retrieve: [retrieve]
+  carry: [bring, take]                  # an object to a placement: "take the cola from the desk to the table"
   report: [inform, report to]           # "count the drinks on the desk and inform me"
 poses: [sitting, standing, lying]
 gestures: [waving, raising their left arm, raising their right arm, pointing to the left, pointing to the right]

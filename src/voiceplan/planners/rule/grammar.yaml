@@ -106,6 +106,7 @@ clauses:
     - "<place_verb> obj=<object> and obj2=<object> [from the source=@place] on the dest=@place"
     - "<place_verb> obj=<object_or_it> [from the source=@place] on the dest=@place"
     - {form: "<place_verb> them on the dest=@place", set: {them: true}}
+    - "$carry obj=<object_or_it> [from the source=@place] to the dest=@place"   # "take the cola to the desk"
   pour:
     - "$pour obj=<object_or_it> [from the source=@place] into the container=@object on the dest=@place"
   find_object:
