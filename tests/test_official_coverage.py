@@ -1,6 +1,7 @@
 """Our command families against the official RoboCup@Home generators (commands/official.yaml): every
-official task type has templates of ours that say it, and every official verb synonym is in our
-vocabulary (or is named as left out, with the reason)."""
+official task type has templates of ours that say it, every official verb synonym is in our vocabulary
+(or is named as left out, with the reason), and the rule planner reads commands in the official
+phrasing (every 2024 task type) to the plan they mean."""
 from __future__ import annotations
 
 from functools import lru_cache
@@ -10,7 +11,10 @@ from typing import Any
 import pytest
 import yaml
 
+from voiceplan.arenas import load_arena
+from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.commands import egpsr, followups, gpsr, gpsr2024
+from voiceplan.planners.rule import RulePlanner
 from voiceplan.language.vocabulary import vocabulary
 
 TABLES: dict[str, dict[str, dict[str, list[str]]]] = {
@@ -23,9 +27,23 @@ TABLES: dict[str, dict[str, dict[str, list[str]]]] = {
 
 
 @lru_cache(maxsize=1)
-def official() -> dict[str, Any]:
+def _table() -> dict[str, Any]:
     with resources.files("voiceplan.commands").joinpath("official.yaml").open(encoding="utf-8") as fh:
-        return yaml.safe_load(fh)["generators"]
+        return yaml.safe_load(fh)
+
+
+def official() -> dict[str, Any]:
+    return _table()["generators"]
+
+
+def examples() -> list[tuple[str, str, dict[str, Any]]]:
+    return [(gen, spec["arena"], row) for gen, spec in _table()["examples"].items() for row in spec["commands"]]
+
+
+@lru_cache(maxsize=None)
+def planner(arena: str) -> tuple[RulePlanner, dict]:
+    a = load_arena(arena)
+    return RulePlanner(a), arena_semantic_map(a)
 
 
 def _rows(section: str) -> list[tuple[str, str, Any]]:
@@ -88,3 +106,17 @@ def test_resolve_rejects_a_template_that_does_not_exist() -> None:
         resolve("go_find/object/9", "gpsr2024")
     with pytest.raises(KeyError):
         resolve("no_such_kind/-/0", "gpsr")
+
+
+def test_every_2024_task_type_has_an_official_example() -> None:
+    said = {t for gen, _, row in examples() if gen == "robocup2024" for t in row["tasks"]}
+    assert set(official()["robocup2024"]["tasks"]) <= said, set(official()["robocup2024"]["tasks"]) - said
+
+
+@pytest.mark.parametrize("gen,arena,row", examples(), ids=lambda v: v["say"] if isinstance(v, dict) else v)
+def test_rule_planner_reads_the_official_phrasing(gen: str, arena: str, row: dict[str, Any]) -> None:
+    unknown = [t for t in row["tasks"] if t not in official()[gen]["tasks"]]
+    assert not unknown, f"{gen}: example names unknown task types {unknown}"
+    rule, semantic_map = planner(arena)
+    result = rule.plan([row["say"]], semantic_map)
+    assert [a.action for a in result.actions] == row["actions"], (row["say"], result)

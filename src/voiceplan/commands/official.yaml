@@ -240,3 +240,158 @@ generators:
       - {official: "describe person: tell me how the person $posture at the {beacon} looks like", why: "a free description: our describe steps tell one attribute"}
       - {official: "describe object: describe the objects in the {placement} to $repwho", why: "a list of objects: our plans tell one"}
       - {official: "serving: $vbplace a $tableware on the {placement} and a $cutlery (on | in) it / on its (left | right)", why: "no relative placement in our world state"}
+
+# Commands as the official generators print them (our arena words), one or more per task type: the rule
+# planner must read each to a plan with these actions (tests/test_official_coverage.py). Every 2024
+# task type and follow-up has one; for the older generators, the phrasings added for them.
+examples:
+  robocup2024:
+    arena: robocup2024
+    commands:
+      - {tasks: ["goToLoc", "findObj", "takeObj", "deliverObjToMe"],
+         say: "Navigate to the kitchen then find a drink and get it and bring it to me",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["goToLoc", "findPrs", "answerQuestion"],
+         say: "Go to the desk then find the waving person and answer a quiz",
+         actions: [move_to, find_person, answer_question]}
+      - {tasks: ["goToLoc", "meetName", "followPrsToRoom"],
+         say: "Go to the living room then meet Sophie and follow them to the office",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["takeObjFromPlcmt", "placeObjOnPlcmt"],
+         say: "Fetch a fruit from the coffee table and put it on the desk",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["takeObjFromPlcmt", "deliverObjToPrsInRoom"],
+         say: "Grasp a cola from the kitchen counter and give it to the person pointing to the right in the office",
+         actions: [move_to, find_object, pick, move_to, find_person, give]}
+      - {tasks: ["takeObjFromPlcmt", "deliverObjToNameAtBeac"],
+         say: "Get an apple from the kitchen counter and deliver it to Julia in the living room",
+         actions: [move_to, find_object, pick, move_to, find_person, give]}
+      - {tasks: ["findPrsInRoom", "talkInfo"],
+         say: "Find a sitting person in the kitchen and tell your teams name",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["findPrsInRoom", "followPrsToRoom"],
+         say: "Look for a lying person in the living room and follow them to the kitchen",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["findObjInRoom", "takeObj", "placeObjOnPlcmt"],
+         say: "Find a cola in the kitchen then take it and place it on the desk",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["meetPrsAtBeac", "guidePrsToBeacon"],
+         say: "Meet Emma in the office and guide them to the kitchen",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["countObjOnPlcmt"],
+         say: "Tell me how many drinks there are on the kitchen cabinet",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["countPrsInRoom"],
+         say: "Tell me how many lying persons are in the living room",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["countPrsInRoom"],
+         say: "Tell me how many persons raising their left arm are in the kitchen",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["tellPrsInfoInLoc"],
+         say: "Tell me the name of the person at the couch",
+         actions: [move_to, find_person, describe, move_to, say]}
+      - {tasks: ["tellPrsInfoInLoc"],
+         say: "Tell me the gesture of the person in the office",
+         actions: [move_to, find_person, describe, move_to, say]}
+      - {tasks: ["tellObjPropOnPlcmt"],
+         say: "Tell me what is the heaviest object on the shelf",
+         actions: [move_to, find_object, move_to, say]}
+      - {tasks: ["tellCatPropOnPlcmt"],
+         say: "Tell me what is the smallest drink on the kitchen cabinet",
+         actions: [move_to, find_object, move_to, say]}
+      - {tasks: ["talkInfoToGestPrsInRoom"],
+         say: "Tell your teams affiliation to the person raising their right arm in the kitchen",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["talkInfoToGestPrsInRoom"],
+         say: "Say the day of the month to the waving person in the office",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["answerToGestPrsInRoom"],
+         say: "Answer the question of the person pointing to the left in the living room",
+         actions: [move_to, find_person, answer_question]}
+      - {tasks: ["followNameFromBeacToRoom"],
+         say: "Follow Sara from the desk to the kitchen",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["guideNameFromBeacToBeac"],
+         say: "Guide Laura from the couch to the office",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["guidePrsFromBeacToBeac"],
+         say: "Take the waving person from the coathanger to the dinner table",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["guidePrsFromBeacToBeac"],
+         say: "Escort the standing person from the desk to the kitchen counter",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["guideClothPrsFromBeacToBeac"],
+         say: "Lead the person wearing a blue t shirt from the shelf to the living room",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["bringMeObjFromPlcmt"],
+         say: "Give me an orange from the coffee table",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["greetClothDscInRm", "followPrs"],
+         say: "Salute the person wearing a red coat in the kitchen and follow them",
+         actions: [move_to, find_person, say, follow]}
+      - {tasks: ["greetClothDscInRm", "answerQuestion"],
+         say: "Introduce yourself to the person wearing a gray jacket in the office and answer a question",
+         actions: [move_to, find_person, say, answer_question]}
+      - {tasks: ["greetNameInRm", "guidePrsToBeacon"],
+         say: "Say hello to Hayley in the living room and guide them to the exit",
+         actions: [move_to, find_person, say, guide]}
+      - {tasks: ["meetNameAtLocThenFindInRm"],
+         say: "Get acquainted with Fleur at the desk then find them in the office",
+         actions: [move_to, find_person, move_to, find_person]}
+      - {tasks: ["countClothPrsInRoom"],
+         say: "Tell me how many people in the kitchen are wearing white blouses",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["tellPrsInfoAtLocToPrsAtLoc"],
+         say: "Tell the pose of the person at the desk to the person at the couch",
+         actions: [move_to, find_person, describe, move_to, find_person, say]}
+      - {tasks: ["followPrsAtLoc"],
+         say: "Follow the sitting person at the couch",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["followPrsAtLoc", "followPrs"],
+         say: "Follow the person raising their left arm in the office",
+         actions: [move_to, find_person, follow]}
+  gpsr2018:
+    arena: gpsr2018
+    commands:
+      - {tasks: ["fndppl: $talk to $whowhere"],
+         say: "Tell the time to the person waving in the kitchen",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["fndppl: $findp in the {room} and $talk"],
+         say: "Find a man in the kitchen and answer a question",
+         actions: [move_to, find_person, answer_question]}
+      - {tasks: ["fndppl: $goroom, $findp, and $talk"],
+         say: "Go to the bedroom, find Mary, and say something about yourself",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["fndobj: tell me what's the $oprop object on the {placement}"],
+         say: "Tell me what's the heaviest object on the bookcase",
+         actions: [move_to, find_object, move_to, say]}
+      - {tasks: ["common man: $vbbtake the $object from the {placement 1} to the {placement 2}"],
+         say: "Bring the coke from the counter to the dining table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["common man: $take the $object to the {placement 2}"],
+         say: "Take the sponge to the side table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["partyhost: $vbmeet {name 1} at the {beacon 1} and introduce {pron} to {name 2} at the {beacon 2}"],
+         say: "Meet Mary at the bed and introduce her to Linda at the couch",
+         actions: [move_to, find_person, guide, move_to, find_person, say]}
+  egpsr2018:
+    arena: gpsr2018
+    commands:
+      - {tasks: ["count objects: count the $countwhat at the {placement 1} and $report"],
+         say: "Count the drinks at the counter and inform me",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["find object: $vbfind the {sobject} in the {room}"],
+         say: "Pinpoint the sponge in the kitchen",
+         actions: [move_to, find_object]}
+      - {tasks: ["bring from/to storage: $vbdeliver me some {category} from the $storage"],
+         say: "Hand me the coke from the counter",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["follow: $vbfollow the $fgwhor / the person at the {beacon}"],
+         say: "Come behind the woman in the kitchen",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["guide: $vbguide the person at the {beacon 1} to the (exit | {beacon 2})"],
+         say: "Conduct the person at the couch to the bedroom",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["greet: $greet the $person in the $room"],
+         say: "Handshake the woman in the kitchen",
+         actions: [move_to, find_person, say]}

@@ -56,7 +56,7 @@ tell_topics:
   - the day of the week
   - the day of the month
 # "bring me the cola from the desk": the verb with its indirect object, for bring-me commands.
-bring_me: [bring me, give me]
+bring_me: [bring me, give me, hand me]
 # "answer the question of ...", "answer their quiz": nouns for what answer_question answers.
 question_nouns: [question, quiz]
 # Words that join a command's parts ("find the cola in the kitchen then take it").
