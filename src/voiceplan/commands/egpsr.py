@@ -89,7 +89,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "me": ["{v_retrieve} {object} from the {room} and {v_bring} it to me",
                "{w_bring_me} {object} from the {room}"],
         "place": ["{v_retrieve} {object} from the {room} and {v_place} it on the {destination}",
-                  "{v_take} {object} from the {room} and {v_place} it on the {destination}"],
+                  "{v_take} {object} from the {room} and {v_place} it on the {destination}",
+                  "{v_carry} {object} from the {room} to the {destination}"],
         "person": ["{v_retrieve} {object} from the {room} and {v_bring} it to {who} {in_where}"],
     },
     "doors": {

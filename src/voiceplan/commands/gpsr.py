@@ -26,6 +26,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
                        "{v_find} {who} {in_where} and tell me if {subj_is} sitting, standing or lying"],
         "count": ["{v_count} {group} are in the {room}",
                   "{v_go} the {room} and {v_count} {group} are there"],
+        "count_are": ["{v_count} people in the {room} are {predicate}"],   # the official word order
         "locate": ["{v_find} {who} {in_where}",
                    "{v_go} the {where} and {v_find} {who}"],
         # the official "$talk to $whowhere" / "$findp in the room and $talk": tell something or answer
@@ -138,8 +139,8 @@ def find_people(ctx: TaskContext) -> Sample:
         person, var, _ = d.meet("name")
         d.slots["attribute"] = "pose"
         recipes.describe_and_tell(d, person, var, "pose")
-    elif v == "count":
-        recipes.count_people(d)
+    elif v in ("count", "count_are"):
+        recipes.count_people(d, desc_share=1.0 if v == "count_are" else 0.8)
     elif v == "talk":
         person, var, _ = d.meet(d.rng.choice(["name", "desc"]))
         recipes.tell_person_topic(d, person, var, d.topic())

@@ -124,8 +124,7 @@ generators:
         ours: [find_people/name_desc/0, find_people/pose_named/0]
         note: "ours names the person by a description or a name"
       "fndppl: tell me how many people in the {room} are ($pgenderp | $pose)":
-        ours: [find_people/count/0, "gpsr2024:count_people/-/1"]
-        note: "the gpsr family says 'how many sitting people are in the room'; gpsr2024 has the official order"
+        ours: [find_people/count_are/0]
       "fndobj: $vbfind the {aobject?} in the {room}": {ours: [find_objects/find_room/0]}
       "fndobj: tell me how many {category} there are on the {placement}": {ours: [find_objects/count_at/0]}
       "fndobj: tell me what's the $oprop object on the {placement}": {ours: [find_objects/superlative_at/2]}
@@ -141,8 +140,7 @@ generators:
       "incomplete: $vbbring me the {object?}": {ours: [incomplete/to_me/0]}
       "incomplete: $vbdeliver {object?} to $someone": {ours: [incomplete/to_person/0]}
       "man: $vbbtake the {aobject} from the {room} to the {placement 2}":
-        ours: ["egpsr:retrieve_from_storage/place/1"]
-        note: "ours: 'take X from the room and put it on the placement'"
+        ours: ["egpsr:retrieve_from_storage/place/2"]
       "man: $vbbring me the {aobject} from the {placement}": {ours: [deliver/me/0]}
       "man: $takefrom and ($delivme | $delivat)": {ours: [deliver/me/1, deliver/person/1]}
       "man: $takefrom and $place": {ours: [deliver/place/0]}
@@ -353,6 +351,15 @@ examples:
   gpsr2018:
     arena: gpsr2018
     commands:
+      - {tasks: ["fndppl: tell me how many people in the {room} are ($pgenderp | $pose)"],
+         say: "Tell me how many people in the kitchen are women",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["fndppl: tell me how many people in the {room} are ($pgenderp | $pose)"],
+         say: "Tell me how many people in the bedroom are sitting",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["man: $vbbtake the {aobject} from the {room} to the {placement 2}"],
+         say: "Take the coke from the kitchen to the dining table",
+         actions: [move_to, find_object, pick, move_to, place]}
       - {tasks: ["fndppl: $talk to $whowhere"],
          say: "Tell the time to the person waving in the kitchen",
          actions: [move_to, find_person, say]}

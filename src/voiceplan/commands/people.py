@@ -68,6 +68,16 @@ class Who:
         return f"the person {self.value}" if self.value else "the person"
 
     @property
+    def predicate(self) -> str:
+        """What a group of such people "are", for counting in the official word order ("how many people
+        in the kitchen are sitting / waving / wearing a red shirt / men")."""
+        if self.kind == "clothing":
+            return f"wearing {article(str(self.value))}"
+        if self.kind == "gender":
+            return next(plural for noun, plural in _GENDER_NOUN.values() if noun == self.value)
+        return str(self.value or "")
+
+    @property
     def group(self) -> str:
         """The plural, for counting: "people waving", "sitting people", "men"."""
         if self.kind == "pose":

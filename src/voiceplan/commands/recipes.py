@@ -255,7 +255,7 @@ def count_people(d: Draft, desc_share: float = 0.8) -> None:
     d.set("room", room)
     desc = sample_who(d.arena, d.rng, DESCRIPTIONS) if d.rng.random() < desc_share else None
     info = desc.info if desc else None
-    d.word(group=desc.group if desc else "people")
+    d.word(group=desc.group if desc else "people", predicate=desc.predicate if desc else "")
     if info:
         d.slots["person_info"] = info
     spots = d.spots(room)

@@ -123,6 +123,7 @@ clauses:
     - "$count <group> [there] are [<place_phrase>] [there]"
     - "$count people [there] are <pdesc> [<place_phrase>] [there]"
     - "$count people <place_phrase> are <pdesc>"
+    - "$count people <place_phrase> are info=@gender_plural"     # GPSR "... in the kitchen are women"
     - "count the <group> [<place_phrase>] and tell me how many there are"
   tell_attribute:                      # describe a person, tell the operator (or another person)
     - {form: "tell me [what is] the attr=@attribute of about=<person>", set: {to: {operator: true}}}
