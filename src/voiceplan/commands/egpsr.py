@@ -42,7 +42,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "superlative": ["{v_bring} the {superlative} {object} from the {source} to {who} {in_where}"],
     },
     "chained_triple": {
-        "go_find_bring": ["{v_go} the {room}, {v_find} {object}, and {v_bring} it to me"],
+        "go_find_bring": ["{v_go_room} the {room}, {v_find} {object}, and {v_bring} it to me"],
         "go_take_place": ["{v_go} the {source}, {v_take} {object}, and {v_place} it on the {destination}"],
         "go_take_give": ["{v_go} the {source}, {v_take} {object}, and {v_bring} it to {who} {in_where}"],
         "go_find_guide": ["{v_go} the {where}, {v_find} {who}, and {v_guide} {pron} to the {destination}"],
@@ -58,14 +58,14 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
                "{v_go} the {source}, count the {objects}, and tell me how many there are",
                "count the {objects} on the {source} and {v_report} me"],
         "room": ["{v_count} {objects} there are in the {room}",
-                 "{v_go} the {room} and {v_count} {objects} there are"],
+                 "{v_go_room} the {room} and {v_count} {objects} there are"],
     },
     "count_people": {
         "described": ["{v_count} {group} are in the {room}",
-                      "{v_go} the {room} and {v_count} {group} are there",
+                      "{v_go_room} the {room} and {v_count} {group} are there",
                       "count the {group} in the {room} and tell me how many there are"],
         "everyone": ["{v_count} people there are in the {room}",
-                     "{v_go} the {room} and {v_count} people there are",
+                     "{v_go_room} the {room} and {v_count} people there are",
                      "count the people in the {room} and tell me how many there are"],
     },
     "describe_person": {
@@ -96,12 +96,12 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     "doors": {
         "open": ["{v_open} the {door}", "{v_go} the {door} and {v_open} it"],
         "close": ["{v_close} the {door}", "{v_go} the {door} and {v_close} it"],
-        "open_go": ["{v_open} the {door} and {v_go} the {room}"],
+        "open_go": ["{v_open} the {door} and {v_go_room} the {room}"],
         "open_bring": ["{v_open} the {door}, then {w_bring_me} {object} from the {source}"],
         "close_back": ["{v_close} the {door} and {v_come_back} to me"],
     },
     "find_object": {
-        "room": ["{v_find} {object} in the {room}", "{v_go} the {room} and {v_find} {object}"],
+        "room": ["{v_find} {object} in the {room}", "{v_go_room} the {room} and {v_find} {object}"],
         "at": ["{v_find} {object} on the {source}", "{v_go} the {source} and {v_find} {object}"],
         "superlative": ["{v_find} the {superlative} {object} in the {room}"],
         "color": ["{v_find} the {color} {object} in the {room}"],
@@ -121,7 +121,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     "offer_to_all": {
         "offer": ["{v_offer} {thing} to everyone in the {room}",
                   "{v_offer} {thing} to all the people in the {room}",
-                  "{v_go} the {room} and {v_offer} {thing} to everyone there"],
+                  "{v_go_room} the {room} and {v_offer} {thing} to everyone there"],
     },
     "meet_and_greet": {
         "greet_by_name": ["{v_meet} the person at the {where}, ask their name, and {v_greet} them by their name"],

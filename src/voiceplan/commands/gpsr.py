@@ -25,7 +25,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "pose_named": ["tell me the pose of {who} {in_where}",
                        "{v_find} {who} {in_where} and tell me if {subj_is} sitting, standing or lying"],
         "count": ["{v_count} {group} are in the {room}",
-                  "{v_go} the {room} and {v_count} {group} are there"],
+                  "{v_go_room} the {room} and {v_count} {group} are there"],
         "count_are": ["{v_count} people in the {room} are {predicate}"],   # the official word order
         "locate": ["{v_find} {who} {in_where}",
                    "{v_go} the {where} and {v_find} {who}"],
@@ -39,7 +39,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     },
     "find_objects": {
         "find_room": ["{v_find} {object} in the {room}",
-                      "{v_go} the {room} and {v_find} {object}"],
+                      "{v_go_room} the {room} and {v_find} {object}"],
         "find_at": ["{v_find} {object} on the {source}"],
         "count_at": ["{v_count} {objects} there are on the {source}",
                      "{v_go} the {source} and {v_count} {objects} there are"],

@@ -92,10 +92,7 @@ generators:
       vbtake: {official: [get, grasp, take, pick up], ours: [take]}
       vbspeak: {official: [tell, say], ours: [tell]}
       vbgopl: {official: [go to, navigate to], ours: [go]}
-      vbgor:
-        official: [go to, navigate to, enter]
-        ours: [go]
-        not_ours: {enter: "rooms only; our templates use one go group for rooms and locations"}
+      vbgor: {official: [go to, navigate to, enter], ours: [go_room]}
       vbfind: {official: [find, locate, look for], ours: [find]}
       vbguide: {official: [guide, escort, take], ours: [guide]}
       vbfollow: {official: [follow], ours: [follow]}
@@ -183,10 +180,7 @@ generators:
         ours: [follow]
         not_ours: {accompany: "the same grammar also guides with it; ours reads 'accompany' as guide"}
       vbgopl: {official: [go to, navigate to], ours: [go]}
-      vbgor:
-        official: [go to, navigate to, enter]
-        ours: [go]
-        not_ours: {enter: "rooms only; our templates use one go group for rooms and locations"}
+      vbgor: {official: [go to, navigate to, enter], ours: [go_room]}
       vbgreet: {official: [greet, salute, handshake], ours: [greet]}
       vbguide: {official: [guide, escort, take, lead, accompany, conduct], ours: [guide]}
       vbmeet: {official: [meet, contact, get to know, get acquainted with], ours: [meet]}
@@ -384,6 +378,9 @@ examples:
   egpsr2018:
     arena: gpsr2018
     commands:
+      - {tasks: ["complex commands (double and triple tasks)"],
+         say: "Enter the kitchen, find the coke, and give it to me",
+         actions: [move_to, find_object, pick, move_to, give]}
       - {tasks: ["count objects: count the $countwhat at the {placement 1} and $report"],
          say: "Count the drinks at the counter and inform me",
          actions: [move_to, count, move_to, say]}

@@ -3,6 +3,7 @@
 # names) come from the arena, not from here.
 verbs:
   go: [go to, navigate to, move to]
+  go_room: [go to, navigate to, enter]   # GPSR/EGPSR $vbgor: to a room ("enter the kitchen")
   take: [take, get, grasp, fetch, pick up, retrieve]
   bring: [bring, give, deliver, hand]
   place: [put, place, leave, set]

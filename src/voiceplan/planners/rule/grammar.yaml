@@ -92,6 +92,7 @@ rules:
 clauses:
   go:
     - "$go [the] place=@place"
+    - "$go_room [the] place=@room"     # "enter the kitchen"
   come_back:
     - {form: "$come_back to me", set: {operator: true}}
     - "$come_back to [the] place=@place"
