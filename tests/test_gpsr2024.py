@@ -4,13 +4,16 @@ from __future__ import annotations
 
 import importlib.util
 import json
+import random
 import re
 from functools import lru_cache
 
 import pytest
 
 from voiceplan.arenas.model import Arena, load_arena
-from voiceplan.commands import generate_split, task_kinds
+from voiceplan.commands import followups, generate_split, gpsr2024, scene, task_kinds
+from voiceplan.commands.builder import NotExecutable, WorldBuilder
+from voiceplan.commands.registry import REGISTRY, TaskContext
 from voiceplan.commands.gpsr2024 import template_count
 from voiceplan.language.vocabulary import vocabulary
 from voiceplan.datasets.example import Example
@@ -217,3 +220,31 @@ def test_goals_need_the_whole_plan(arena: str) -> None:
         assert sim.score(Plan(), e).sr == 0, e.command
         if e.task_type != "meet_then_find":
             assert sim.score(Plan(actions=e.plan.actions[:-1]), e).sr == 0, e.command
+
+
+def test_every_template_and_followup_is_spoken(monkeypatch: pytest.MonkeyPatch) -> None:
+    """Each task template and follow-up template is drawn and completes (the official phrasings that
+    commands/official.yaml points at are all generated)."""
+    used: set[str] = set()
+
+    def recording(render):
+        def wrapped(rng, template, **words):
+            used.add(template)
+            return render(rng, template, **words)
+        return wrapped
+
+    monkeypatch.setattr(scene, "render", recording(scene.render))
+    monkeypatch.setattr(followups, "render", recording(followups.render))
+    for arena_name in ARENAS:
+        arena = load_arena(arena_name)
+        for kind in task_kinds("gpsr2024"):
+            for i in range(60):
+                rng = random.Random(f"templates/gpsr2024/{arena_name}/{kind}/{i}")
+                try:
+                    REGISTRY["gpsr2024"][kind](TaskContext(arena=arena, rng=rng, builder=WorldBuilder(arena, rng)))
+                except NotExecutable:
+                    pass
+    expected = {t for variants in gpsr2024.TEMPLATES.values() for ts in variants.values() for t in ts}
+    expected |= {t for table in (followups.PERSON_FOLLOWUPS, followups.OBJECT_FOLLOWUPS)
+                 for ts in table.values() for t in ts}
+    assert expected - used == set()

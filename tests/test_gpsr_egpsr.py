@@ -169,7 +169,9 @@ def test_every_template_is_spoken(family, monkeypatch):
     monkeypatch.setattr(Draft, "finish", recording)
     arena = load_arena("gpsr2018")
     for kind in task_kinds(family):
-        for i in range(120):
+        # enough draws that every template of a kind with many variants comes up (seeded: deterministic)
+        n_templates = sum(len(ts) for ts in FAMILIES[family].TEMPLATES[kind].values())
+        for i in range(max(120, 10 * n_templates)):
             rng = random.Random(f"templates/{family}/{kind}/{i}")
             try:
                 REGISTRY[family][kind](TaskContext(arena=arena, rng=rng, builder=WorldBuilder(arena, rng)))

@@ -33,6 +33,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "talk": ["{v_tell} {topic} to {who} {in_where}",
                  "{v_find} {who} {in_where} and {v_tell} {topic}",
                  "{v_go} the {where}, {v_find} {who}, and {v_tell} {topic}"],
+        "someone": ["{v_find} someone {in_where} and {v_tell} {topic}",     # Category I "$vbfind someone"
+                    "{v_go} the {where}, {v_find} someone, and {v_tell} {topic}"],
         "answer": ["{v_answer} a {w_question_nouns} to {who} {in_where}",
                    "{v_find} {who} {in_where} and {v_answer} a {w_question_nouns}",
                    "{v_go} the {where}, {v_find} {who}, and {v_answer} a {w_question_nouns}"],
@@ -93,7 +95,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
                "{v_take} {object} from the {source} and {v_bring} it to me",
                "{v_go} the {source}, {v_take} {object}, and {v_bring} it to me"],
         "person": ["{v_bring} {object} from the {source} to {who} {in_where}",
-                   "{v_take} {object} from the {source} and {v_bring} it to {who} {in_where}"],
+                   "{v_take} {object} from the {source} and {v_bring} it to {who} {in_where}",
+                   "{v_bring} to {who} {in_where} {object} from the {source}"],   # GPSRCmdGen Category I
     },
     "complex_manipulation": {
         "superlative_place": ["{v_take} the {superlative} {object} from the {source} "
@@ -141,8 +144,8 @@ def find_people(ctx: TaskContext) -> Sample:
         recipes.describe_and_tell(d, person, var, "pose")
     elif v in ("count", "count_are"):
         recipes.count_people(d, desc_share=1.0 if v == "count_are" else 0.8)
-    elif v == "talk":
-        person, var, _ = d.meet(d.rng.choice(["name", "desc"]))
+    elif v in ("talk", "someone"):  # someone: the only person at a location
+        person, var, _ = d.meet("at" if v == "someone" else d.rng.choice(["name", "desc"]))
         recipes.tell_person_topic(d, person, var, d.topic())
     elif v == "answer":
         person, var, _ = d.meet(d.rng.choice(["name", "desc"]))

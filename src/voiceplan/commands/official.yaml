@@ -166,6 +166,31 @@ generators:
       - {official: "complexman: $vbcleanup the {room} / $vbtakeout the $garbage", why: "no clean-up or garbage action in the executor"}
       - {official: "partyhost: meet {name} at the $door and introduce {pron} to everyone / ask {pron} to leave / guide {pron} to {pron pos} $taxi", why: "no group introduction, dismissal or taxi in the executor"}
 
+  gpsr2018_categories:
+    # the category grammars share CommonRules.txt (its verbs are under gpsr2018); the productions below
+    # are the ones they add to it
+    source: "github.com/kyordhel/GPSRCmdGen, GPSRCmdGen/Resources/Category1Grammar.txt, Category2Grammar.txt, Category3Grammar.txt"
+    family: gpsr
+    verbs: {}
+    tasks:
+      "cat1 deliver: $vbbring (me | to $someoneb) the {kobject} from the {placement}":
+        ours: [deliver/me/0, deliver/person/2]
+      "cat1 deliver: $vbdeliver the {kobject} to the {placement}":
+        ours: [incomplete/to_place/2]
+        note: "ours says bring or take (group carry), not give or deliver, for a placement"
+      "cat1 fndppl: $talk to $someoneb": {ours: [find_people/talk/0, find_people/answer/0]}
+      "cat1 fndppl: $goroom, $findp, and $talk ($findp: $vbfind ({name} | a person | someone))":
+        ours: [find_people/talk/2, find_people/someone/1]
+      "cat1 fndppl: find someone in the {room} and $talk": {ours: [find_people/someone/0]}
+      "cat2 findp: $vbfind a ({gesture} | $pose) person": {ours: [find_people/locate/0]}
+      "cat2 fndobj: tell me what's the $oprop (object | {category}) in the {placement}":
+        ours: [find_objects/superlative_at/2]
+      "cat3 complexman: pour some cereals into the bowl": {ours: ["egpsr:pour/nearest/0"]}
+    not_covered:
+      - {official: "cat3 complexman: $goroom (all doors to the room closed)", why: "our commands always do something at the destination; a lone move_to is inside every plan"}
+      - {official: "cat3 complexman: $vbbring me the $oprop (object | {category}) from the {object} from the {placement}", why: "no objects inside containers in our world state"}
+      - {official: "cat3 erroneous: the object or person is not where the command says, or is of the wrong kind", why: "our ground truth assumes a true command: no goal for noticing and reporting the error"}
+
   egpsr2018:
     source: "github.com/kyordhel/GPSRCmdGen, EGPSRCmdGen/Resources/EGPSRGrammar.txt"
     family: egpsr
@@ -375,6 +400,18 @@ examples:
       - {tasks: ["partyhost: $vbmeet {name 1} at the {beacon 1} and introduce {pron} to {name 2} at the {beacon 2}"],
          say: "Meet Mary at the bed and introduce her to Linda at the couch",
          actions: [move_to, find_person, guide, move_to, find_person, say]}
+  gpsr2018_categories:
+    arena: gpsr2018
+    commands:
+      - {tasks: ["cat1 deliver: $vbbring (me | to $someoneb) the {kobject} from the {placement}"],
+         say: "Bring to Mary at the bed the coke from the counter",
+         actions: [move_to, find_object, pick, move_to, find_person, give]}
+      - {tasks: ["cat1 fndppl: find someone in the {room} and $talk"],
+         say: "Find someone at the couch and tell the day of the week",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["cat1 fndppl: $goroom, $findp, and $talk ($findp: $vbfind ({name} | a person | someone))"],
+         say: "Go to the kitchen, find a person, and answer a question",
+         actions: [move_to, find_person, answer_question]}
   egpsr2018:
     arena: gpsr2018
     commands:

@@ -58,6 +58,7 @@ rules:
     - "<det> info=@desc_word person [<where>]"
     - "<det> info=@gender [<where>]"
     - "<det> person [<where>]"
+    - "someone [<where>]"              # GPSR "find someone at the couch"
   pronoun:
     - {form: "(them | him | her | they)", set: {pronoun: true}}
   pronoun_at:                          # "them in the office": look for the same person again elsewhere
@@ -102,6 +103,7 @@ clauses:
   bring:
     - {form: "$bring_me obj=<object> [from the source=@place]", set: {to: {operator: true}}}
     - "<bring_verb> obj=<object_or_it> [from the source=@place] to to=<recipient>"
+    - "<bring_verb> to to=<who> obj=<object> [from the source=@place]"   # "bring to Mary at the bed the coke"
     - "$offer obj=<object> from the source=@place to to=<recipient>"
   place:
     - "<place_verb> obj=<object> and obj2=<object> [from the source=@place] on the dest=@place"
