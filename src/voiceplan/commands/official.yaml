@@ -191,6 +191,29 @@ generators:
       - {official: "cat3 complexman: $vbbring me the $oprop (object | {category}) from the {object} from the {placement}", why: "no objects inside containers in our world state"}
       - {official: "cat3 erroneous: the object or person is not where the command says, or is of the wrong kind", why: "our ground truth assumes a true command: no goal for noticing and reporting the error"}
 
+  gpsr2018_incomplete:
+    source: "github.com/kyordhel/GPSRCmdGen, GPSRCmdGen/Resources/IncompleteCommandsGrammar.txt"
+    family: gpsr
+    verbs:
+      vbdeliver: {official: [bring, carry, deliver, take], ours: [bring]}
+      vbfind: {official: [find, look for], ours: [find]}
+      vbfollow: {official: [follow], ours: [follow]}
+      vbgoto: {official: [go to, navigate to, reach, get into], ours: [go, go_room]}
+      vbtake: {official: [take, grasp, get], ours: [take]}
+      vbspeak:
+        official: [tell, say, speak]
+        ours: [tell]
+        not_ours: {speak: "only as 'speak the time', which is not English; ours says tell or say"}
+    tasks:
+      "complex: $vbtake the {aobject?} from the {placement 1} and $vbdeliver it to $target":
+        ours: [incomplete/to_me/1, incomplete/to_place/0, incomplete/to_person/0]
+      "complex: $goroom and $vbfind the {aobject?}": {ours: [find_objects/find_room/1]}
+      "complex: $goroom, $vbfind a person and ($talk | $follow)":
+        ours: [find_people/someone/1, follow/open/1]
+    not_covered:
+      - {official: "talk: $vbspeak (your name | the name of your team | what time is it | the date)", why: "not among our tell topics (language/vocabulary.yaml tell_topics), which the executor's dialogue says"}
+      - {official: "complex: $vbtake the {aobject} from the {placement 1} and $vbdeliver it (destination unsaid)", why: "a command without a destination: no ground truth"}
+
   egpsr2018:
     source: "github.com/kyordhel/GPSRCmdGen, EGPSRCmdGen/Resources/EGPSRGrammar.txt"
     family: egpsr

@@ -2,10 +2,10 @@
 # it). Verb synonyms per action, person descriptors, and fixed phrases. Arena words (locations, objects,
 # names) come from the arena, not from here.
 verbs:
-  go: [go to, navigate to, move to]
-  go_room: [go to, navigate to, enter]   # GPSR/EGPSR $vbgor: to a room ("enter the kitchen")
+  go: [go to, navigate to, move to, reach]
+  go_room: [go to, navigate to, enter, get into]   # GPSR/EGPSR $vbgor: to a room ("enter the kitchen")
   take: [take, get, grasp, fetch, pick up, retrieve]
-  bring: [bring, give, deliver, hand]
+  bring: [bring, give, deliver, hand, take, carry]
   place: [put, place, leave, set]
   find: [find, locate, look for, spot, pinpoint]
   guide: [guide, escort, take, lead, accompany, conduct]
@@ -28,7 +28,7 @@ verbs:
   # the 2024 generator's fourth greeting verb: the robot then says dialogue.introduce_yourself
   introduce_yourself: [introduce yourself to]
   retrieve: [retrieve]
-  carry: [bring, take]                  # an object to a placement: "take the cola from the desk to the table"
+  carry: [bring, take, carry]                # an object to a placement: "take the cola from the desk to the table"
   report: [inform, report to]           # "count the drinks on the desk and inform me"
 poses: [sitting, standing, lying]
 gestures: [waving, raising their left arm, raising their right arm, pointing to the left, pointing to the right]
