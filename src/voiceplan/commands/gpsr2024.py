@@ -206,15 +206,16 @@ def bring_me(ctx: TaskContext) -> Sample:
 def find_person_then(ctx: TaskContext) -> Sample:
     scene = Scene(ctx)
     variant = ctx.rng.choice(sorted(TEMPLATES["find_person_then"]))
+    # "find X in the kitchen": a room; "go to the kitchen / the desk, then find X": a room or a location
     go_first = variant.startswith("go_")
+    key = "place" if go_first else "room"
     where = scene.pick(_person_places(scene) if go_first else scene.person_rooms(), "place with people")
     who, person, steps, var = scene.meet_who(where, ("name",) if variant.endswith("meet") else GESTURE_OR_POSE)
     follow = person_followup(scene, var, person)
     return scene.sample("find_person_then", _template(scene, "find_person_then", variant),
-                        {"place" if go_first else "room": where, "person": who.frame(), "followup": follow.frame},
+                        {key: where, "person": who.frame(), "followup": follow.frame},
                         steps + follow.steps, [FoundPerson(person=person.id)] + follow.goals,
-                        **{"place" if go_first else "room": where}, **scene.who_words(who, where),
-                        follow=follow.phrase)
+                        **{key: where}, **scene.who_words(who, where), follow=follow.phrase)
 
 
 @task(FAMILY, "greet_person")
@@ -227,7 +228,7 @@ def greet_person(ctx: TaskContext) -> Sample:
     dialogue = vocabulary()["dialogue"]
     hello = dialogue["introduce_yourself"] if variant == "introduce" else dialogue["greeting"]
     return scene.sample("greet_person", _template(scene, "greet_person", variant),
-                        {"room": room, "person": who.frame(), "followup": follow.frame},
+                        {"room": room, "person": who.frame(), "greeting": hello, "followup": follow.frame},
                         steps + say_to(var, hello) + follow.steps,
                         [Told(person=person.id, text=hello)] + follow.goals,
                         room=room, **scene.who_words(who, room), follow=follow.phrase)
