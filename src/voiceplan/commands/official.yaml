@@ -162,6 +162,7 @@ generators:
       - {official: "followout: ... $vbfollow {pron}, and $vbguide {pron} back", why: "follow outside the arena, then guide back: not simulated"}
       - {official: "incomplete: $vbfollow {name} / $vbguide {name} to the {beacon 2} / meet {name} and $vbguide {pron}", why: "incomplete person commands need where the person is, which the semantic map does not hold"}
       - {official: "man: $vbbtake my $luggage to the $taxi", why: "no luggage or taxi in our arenas"}
+      - {official: "$pmain = $polite $main (please, could you, robot please, could you please)", why: "politeness forms are read by the rule planner's normaliser and said in the operator splits (issue 10), not generated here"}
       - {official: "complexman: the (left | right) most object / the object $relpos the {object}", why: "no spatial relations between objects in our world state"}
       - {official: "complexman: $vbcleanup the {room} / $vbtakeout the $garbage", why: "no clean-up or garbage action in the executor"}
       - {official: "partyhost: meet {name} at the $door and introduce {pron} to everyone / ask {pron} to leave / guide {pron} to {pron pos} $taxi", why: "no group introduction, dismissal or taxi in the executor"}
@@ -280,6 +281,7 @@ generators:
       - {official: "describe person: tell me how the person $posture at the {beacon} looks like", why: "a free description: our describe steps tell one attribute"}
       - {official: "describe object: describe the objects in the {placement} to $repwho", why: "a list of objects: our plans tell one"}
       - {official: "serving: $vbplace a $tableware on the {placement} and a $cutlery (on | in) it / on its (left | right)", why: "no relative placement in our world state"}
+      - {official: "$polite $task / $task $please (please, could you, robot please, could you please)", why: "politeness forms are read by the rule planner's normaliser and said in the operator splits (issue 10), not generated here"}
 
 # Commands as the official generators print them (our arena words), one or more per task type: the rule
 # planner must read each to a plan with these actions (tests/test_official_coverage.py). Every 2024
