@@ -1,7 +1,7 @@
 """Our command families against the official RoboCup@Home generators (commands/official.yaml): every
 official task type has templates of ours that say it, every official verb synonym is in our vocabulary
-(or is named as left out, with the reason), and the rule planner reads commands in the official
-phrasing (every 2024 task type) to the plan they mean."""
+(or is named as left out, with the reason), and the rule planner reads a command in the official
+phrasing of every official task type to the plan it means."""
 from __future__ import annotations
 
 from functools import lru_cache
@@ -108,9 +108,10 @@ def test_resolve_rejects_a_template_that_does_not_exist() -> None:
         resolve("no_such_kind/-/0", "gpsr")
 
 
-def test_every_2024_task_type_has_an_official_example() -> None:
-    said = {t for gen, _, row in examples() if gen == "robocup2024" for t in row["tasks"]}
-    assert set(official()["robocup2024"]["tasks"]) <= said, set(official()["robocup2024"]["tasks"]) - said
+@pytest.mark.parametrize("gen", list(official()))
+def test_every_official_task_type_has_an_example(gen: str) -> None:
+    said = {t for g, _, row in examples() if g == gen for t in row["tasks"]}
+    assert set(official()[gen]["tasks"]) <= said, set(official()[gen]["tasks"]) - said
 
 
 @pytest.mark.parametrize("gen,arena,row", examples(), ids=lambda v: v["say"] if isinstance(v, dict) else v)

@@ -4,7 +4,8 @@
 #   - every official task type lists at least one of our templates, and each listed template exists;
 #   - every official verb synonym is in one of the vocabulary.yaml groups listed for it, or is named in
 #     `not_ours` with the reason we leave it out;
-#   - what we do not cover is listed under `not_covered` with the reason (so the gap is visible).
+#   - what we do not cover is listed under `not_covered` with the reason (so the gap is visible);
+#   - the rule planner reads each command of `examples` (the official phrasing) to the actions given.
 #
 # A template reference is `[family:]kind/variant/index` into the family's TEMPLATES (variant `-` is the
 # empty variant); `followup.person/...` and `followup.object/...` are the gpsr2024 follow-ups
@@ -126,7 +127,6 @@ generators:
       "fndobj: tell me how many {category} there are on the {placement}": {ours: [find_objects/count_at/0]}
       "fndobj: tell me what's the $oprop object on the {placement}": {ours: [find_objects/superlative_at/2]}
       "fndobj: tell me what's the $oprop {category} on the {placement}": {ours: [find_objects/superlative_at/2]}
-      "fndobj: $vbfind the {category} in the {room}": {ours: [find_objects/find_room/0]}
       "common fndobj: tell me how many $object there are in the {placement}":
         ours: [find_objects/count_at/0, find_objects/count_room/0]
       "guide (task group)": {ours: [guide/named/0, guide/named/1, guide/named/2, guide/described/0]}
@@ -159,6 +159,7 @@ generators:
     not_covered:
       - {official: "fndobj: tell me which are the three $oprop objects on the {placement}", why: "a ranked list of three: our plans tell one object"}
       - {official: "fndobj: $vbfind three {category} in the {room}", why: "find_object finds one object"}
+      - {official: "fndobj: $vbfind the {category} in the {room} (a plural category: 'find the snacks')", why: "find_object finds one object: ours says 'find a snack' (find_objects/find_room)"}
       - {official: "followout: ... $vbfollow {pron}, and $vbguide {pron} back", why: "follow outside the arena, then guide back: not simulated"}
       - {official: "incomplete: $vbfollow {name} / $vbguide {name} to the {beacon 2} / meet {name} and $vbguide {pron}", why: "incomplete person commands need where the person is, which the semantic map does not hold"}
       - {official: "man: $vbbtake my $luggage to the $taxi", why: "no luggage or taxi in our arenas"}
@@ -284,8 +285,8 @@ generators:
       - {official: "$polite $task / $task $please (please, could you, robot please, could you please)", why: "politeness forms are read by the rule planner's normaliser and said in the operator splits (issue 10), not generated here"}
 
 # Commands as the official generators print them (our arena words), one or more per task type: the rule
-# planner must read each to a plan with these actions (tests/test_official_coverage.py). Every 2024
-# task type and follow-up has one; for the older generators, the phrasings added for them.
+# planner must read each to a plan with these actions (tests/test_official_coverage.py). Every task
+# type (and 2024 follow-up) of every generator above has at least one.
 examples:
   robocup2024:
     arena: robocup2024
@@ -395,6 +396,78 @@ examples:
   gpsr2018:
     arena: gpsr2018
     commands:
+      - {tasks: ["fndppl: tell me the (name | gender | pose) of the person at the {beacon}"],
+         say: "Tell me the name of the person at the bed",
+         actions: [move_to, find_person, describe, move_to, say]}
+      - {tasks: ["fndppl: tell me the (name | gender | pose) of the person at the {beacon}"],
+         say: "Tell me the gender of the person at the couch",
+         actions: [move_to, find_person, describe, move_to, say]}
+      - {tasks: ["fndppl: tell me the (name | gender | pose) of the person in the {room}"],
+         say: "Tell me the name of the woman in the kitchen",
+         actions: [move_to, find_person, describe, move_to, say]}
+      - {tasks: ["fndobj: $vbfind the {aobject?} in the {room}"],
+         say: "Find the sponge in the living room",
+         actions: [move_to, find_object]}
+      - {tasks: ["fndobj: tell me how many {category} there are on the {placement}"],
+         say: "Tell me how many drinks there are on the counter",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["fndobj: tell me what's the $oprop {category} on the {placement}"],
+         say: "Tell me what's the biggest drink on the bookcase",
+         actions: [move_to, find_object, move_to, say]}
+      - {tasks: ["common fndobj: tell me how many $object there are in the {placement}"],
+         say: "Tell me how many cutlery there are in the cupboard",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["guide (task group)"],
+         say: "Guide Mary from the bed to the kitchen",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["guide (task group)"],
+         say: "Escort the person waving in the bedroom to the dining room",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["follow (task group)"],
+         say: "Follow Linda from the couch to the kitchen",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["follow (task group)"],
+         say: "Meet Alex at the bed and follow him",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["followout: meet {name} at the {beacon}, $vbfollow {pron}, and $goroom"],
+         say: "Meet Francis at the desk, follow him to the kitchen, and go back to the bedroom",
+         actions: [move_to, find_person, follow, move_to]}
+      - {tasks: ["incomplete: $vbbring me the {object?}"],
+         say: "Bring me the coke",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["incomplete: $vbdeliver {object?} to $someone"],
+         say: "Deliver the coke to Mary at the bed",
+         actions: [move_to, find_object, pick, move_to, find_person, give]}
+      - {tasks: ["man: $vbbring me the {aobject} from the {placement}"],
+         say: "Give me the orange from the counter",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["man: $takefrom and ($delivme | $delivat)"],
+         say: "Take the apple from the counter and bring it to me",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["man: $takefrom and $place"],
+         say: "Get the apple from the counter and put it on the dining table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["common man: $vbplace the $object on the {placement 2}"],
+         say: "Put the fork on the dining table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["common man: $vbdeliver the $object to $someone"],
+         say: "Bring the coke to Jennifer at the couch",
+         actions: [move_to, find_object, pick, move_to, find_person, give]}
+      - {tasks: ["common man: $goplace, $vbfind the $object, and ($delivme | $delivat)"],
+         say: "Go to the counter, find the apple, and bring it to me",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["common man: $goplace, $vbfind the $object, and $place"],
+         say: "Go to the counter, find the apple, and put it on the dining table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["complexman: $vbbring me the $oprop (object | {category}) from the {placement 2}"],
+         say: "Bring me the heaviest drink from the counter",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["complexman: $vbbtake the {kobject} to the {placement 2}"],
+         say: "Take the coke to the dining table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["partyhost: $vbserve (drinks | snacks) to $phpeopler"],
+         say: "Offer something to drink to everyone in the kitchen",
+         actions: [move_to, find_person, say, move_to, find_person, say, move_to, find_person, say, move_to, find_person, say, move_to, find_person, say]}
       - {tasks: ["fndppl: tell me how many people in the {room} are ($pgenderp | $pose)"],
          say: "Tell me how many people in the kitchen are women",
          actions: [move_to, count, move_to, say]}
@@ -428,6 +501,21 @@ examples:
   gpsr2018_categories:
     arena: gpsr2018
     commands:
+      - {tasks: ["cat1 deliver: $vbdeliver the {kobject} to the {placement}"],
+         say: "Bring the sponge to the side table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["cat1 fndppl: $talk to $someoneb"],
+         say: "Say the time to Mary in the bedroom",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["cat2 findp: $vbfind a ({gesture} | $pose) person"],
+         say: "Find a waving person in the kitchen",
+         actions: [move_to, find_person]}
+      - {tasks: ["cat2 fndobj: tell me what's the $oprop (object | {category}) in the {placement}"],
+         say: "Tell me what's the lightest object in the cupboard",
+         actions: [move_to, find_object, move_to, say]}
+      - {tasks: ["cat3 complexman: pour some cereals into the bowl"],
+         say: "Pour some cereal into the bowl on the dining table",
+         actions: [move_to, find_object, pick, move_to, find_object, place]}
       - {tasks: ["cat1 deliver: $vbbring (me | to $someoneb) the {kobject} from the {placement}"],
          say: "Bring to Mary at the bed the coke from the counter",
          actions: [move_to, find_object, pick, move_to, find_person, give]}
@@ -440,6 +528,72 @@ examples:
   egpsr2018:
     arena: gpsr2018
     commands:
+      - {tasks: ["bring from description: $vbdeliver me the $bdwhat from the {placement 1}"],
+         say: "Bring me the red cup from the counter",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["bring from description: take the $bdwhat from the {placement 1} to the {placement 2}"],
+         say: "Take the biggest drink from the counter to the dining table",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["bring from/to storage: put the {object} into the $storage"],
+         say: "Store the coke from the counter on the cupboard",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["bring from/to storage: pick up a {category} from the {placement} and put it into the $storage"],
+         say: "Pick up the coke from the counter and store it on the cupboard",
+         actions: [move_to, find_object, pick, move_to, place]}
+      - {tasks: ["bring to person: bring the {object} to the $person in the $room"],
+         say: "Bring the coke from the counter to the man in the kitchen",
+         actions: [move_to, find_object, pick, move_to, find_person, give]}
+      - {tasks: ["count objects: tell $repwho how many $countwhat are in the {placement 1}"],
+         say: "Tell me how many drinks there are on the counter",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["count people: tell me how many $people there are in the $room"],
+         say: "Tell me how many people there are in the kitchen",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["count people: tell me how many $peoplege in the $room"],
+         say: "Tell me how many women are in the kitchen",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["count people: tell me how many $ppl in the $room are $peopleDsc"],
+         say: "Tell me how many people in the kitchen are waving",
+         actions: [move_to, count, move_to, say]}
+      - {tasks: ["describe person: describe the person $posture at the {beacon} to me"],
+         say: "Describe the pose of the man at the couch to me",
+         actions: [move_to, find_person, describe, move_to, say]}
+      - {tasks: ["doors: open the (entrance | exit | corridor) door"],
+         say: "Open the kitchen door",
+         actions: [move_to, open]}
+      - {tasks: ["doors: close the (entrance | exit | corridor) door"],
+         say: "Close the bedroom door",
+         actions: [move_to, close]}
+      - {tasks: ["find object: $vbfind the {sobject} in the {room}"],
+         say: "Find the coke in the kitchen",
+         actions: [move_to, find_object]}
+      - {tasks: ["follow: $vbfollow the $fgwhor / the person at the {beacon}"],
+         say: "Follow the woman in the kitchen",
+         actions: [move_to, find_person, follow]}
+      - {tasks: ["guide: $vbguide the person at the {beacon 1} to the (exit | {beacon 2})"],
+         say: "Guide the person at the couch to the exit",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["guide: $vbguide the $fgwhor to the (exit | {room 2})"],
+         say: "Guide the man in the kitchen to the bedroom",
+         actions: [move_to, find_person, guide]}
+      - {tasks: ["greet: $greet the $person in the $room"],
+         say: "Greet the woman in the kitchen",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["greet: (say hello | introduce yourself) to the $person in the $room"],
+         say: "Say hello to the woman in the kitchen",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["host: offer something to (eat | drink) to all the $people in the $room"],
+         say: "Offer something to eat to all the people in the kitchen",
+         actions: [move_to, find_person, say, move_to, find_person, say, move_to, find_person, say, move_to, find_person, say, move_to, find_person, say]}
+      - {tasks: ["meet and greet: $vbmeet {name} at the {beacon 1}, then greet {pron} in the $room"],
+         say: "Meet Mary at the bed and greet her",
+         actions: [move_to, find_person, say]}
+      - {tasks: ["meet and greet: $vbmeet {name} at the {beacon 1}, then find {pron} in the $room"],
+         say: "Meet Mary at the bed then find her in the bedroom",
+         actions: [move_to, find_person, move_to, find_person]}
+      - {tasks: ["pouring: $vbpour some $pourable in a $canpourin"],
+         say: "Pour some grape juice into the cup on the dining table",
+         actions: [move_to, find_object, pick, move_to, find_object, place]}
       - {tasks: ["complex commands (double and triple tasks)"],
          say: "Enter the kitchen, find the coke, and give it to me",
          actions: [move_to, find_object, pick, move_to, give]}
@@ -461,3 +615,16 @@ examples:
       - {tasks: ["greet: $greet the $person in the $room"],
          say: "Handshake the woman in the kitchen",
          actions: [move_to, find_person, say]}
+  gpsr2018_incomplete:
+    arena: gpsr2018
+    commands:
+      - {tasks: ["complex: $vbtake the {aobject?} from the {placement 1} and $vbdeliver it to $target"],
+         say: "Take the coke from the counter and carry it to me",
+         actions: [move_to, find_object, pick, move_to, give]}
+      - {tasks: ["complex: $goroom and $vbfind the {aobject?}"],
+         say: "Go to the kitchen and find the coke",
+         actions: [move_to, find_object]}
+      - {tasks: ["complex: $goroom, $vbfind a person and ($talk | $follow)"],
+         say: "Go to the kitchen, find a person and follow her",
+         actions: [move_to, find_person, follow]}
+
