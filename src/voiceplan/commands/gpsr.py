@@ -25,19 +25,30 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "pose_named": ["tell me the pose of {who} {in_where}",
                        "{v_find} {who} {in_where} and tell me if {subj_is} sitting, standing or lying"],
         "count": ["{v_count} {group} are in the {room}",
-                  "{v_go} the {room} and {v_count} {group} are there"],
+                  "{v_go_room} the {room} and {v_count} {group} are there"],
+        "count_are": ["{v_count} people in the {room} are {predicate}"],   # the official word order
         "locate": ["{v_find} {who} {in_where}",
                    "{v_go} the {where} and {v_find} {who}"],
+        # the official "$talk to $whowhere" / "$findp in the room and $talk": tell something or answer
+        "talk": ["{v_tell} {topic} to {who} {in_where}",
+                 "{v_find} {who} {in_where} and {v_tell} {topic}",
+                 "{v_go} the {where}, {v_find} {who}, and {v_tell} {topic}"],
+        "someone": ["{v_find} someone {in_where} and {v_tell} {topic}",     # Category I "$vbfind someone"
+                    "{v_go} the {where}, {v_find} someone, and {v_tell} {topic}"],
+        "answer": ["{v_answer} a {w_question_nouns} to {who} {in_where}",
+                   "{v_find} {who} {in_where} and {v_answer} a {w_question_nouns}",
+                   "{v_go} the {where}, {v_find} {who}, and {v_answer} a {w_question_nouns}"],
     },
     "find_objects": {
         "find_room": ["{v_find} {object} in the {room}",
-                      "{v_go} the {room} and {v_find} {object}"],
+                      "{v_go_room} the {room} and {v_find} {object}"],
         "find_at": ["{v_find} {object} on the {source}"],
         "count_at": ["{v_count} {objects} there are on the {source}",
                      "{v_go} the {source} and {v_count} {objects} there are"],
         "count_room": ["{v_count} {objects} there are in the {room}"],
         "superlative_at": ["tell me which is the {superlative} {object} on the {source}",
                            "tell me what the {superlative} {object} on the {source} is",
+                           "tell me what's the {superlative} {object} on the {source}",
                            "{v_find} the {superlative} {object} on the {source} and tell me what it is"],
         "superlative_room": ["tell me which is the {superlative} {object} in the {room}"],
     },
@@ -68,7 +79,8 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "to_me": ["{w_bring_me} {object}",
                   "{v_take} {object} and {v_bring} it to me"],
         "to_place": ["{v_take} {object} and {v_place} it on the {destination}",
-                     "{v_place} {object} on the {destination}"],
+                     "{v_place} {object} on the {destination}",
+                     "{v_carry} {object} to the {destination}"],
         "find": ["{v_find} {object}"],
         "something": ["{w_bring_me} something from the {source}",
                       "{v_take} an object from the {source} and {v_bring} it to me"],
@@ -77,12 +89,14 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
     "deliver": {
         "place": ["{v_take} {object} from the {source} and {v_place} it on the {destination}",
                   "{v_place} {object} from the {source} on the {destination}",
-                  "{v_go} the {source}, {v_take} {object}, and {v_place} it on the {destination}"],
+                  "{v_go} the {source}, {v_take} {object}, and {v_place} it on the {destination}",
+                  "{v_carry} {object} from the {source} to the {destination}"],
         "me": ["{w_bring_me} {object} from the {source}",
                "{v_take} {object} from the {source} and {v_bring} it to me",
                "{v_go} the {source}, {v_take} {object}, and {v_bring} it to me"],
         "person": ["{v_bring} {object} from the {source} to {who} {in_where}",
-                   "{v_take} {object} from the {source} and {v_bring} it to {who} {in_where}"],
+                   "{v_take} {object} from the {source} and {v_bring} it to {who} {in_where}",
+                   "{v_bring} to {who} {in_where} {object} from the {source}"],   # GPSRCmdGen Category I
     },
     "complex_manipulation": {
         "superlative_place": ["{v_take} the {superlative} {object} from the {source} "
@@ -101,6 +115,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
         "offer": ["{v_offer} {thing} to {who} {in_where}",
                   "{v_find} {who} {in_where} and {v_offer} {pron} {thing}"],
         "introduce": ["{v_introduce} {who} {in_where} to {who2} {in_where2}",
+                      "{v_meet} {who} {in_where} and {v_introduce} {pron} to {who2} {in_where2}",
                       "{v_meet} {who} {in_where}, {v_guide} {pron} to the {where2}, "
                       "and {v_introduce} {pron} to {who2}"],
         "introduce_self": ["{v_introduce} yourself to {who} {in_where}",
@@ -127,8 +142,14 @@ def find_people(ctx: TaskContext) -> Sample:
         person, var, _ = d.meet("name")
         d.slots["attribute"] = "pose"
         recipes.describe_and_tell(d, person, var, "pose")
-    elif v == "count":
-        recipes.count_people(d)
+    elif v in ("count", "count_are"):
+        recipes.count_people(d, desc_share=1.0 if v == "count_are" else 0.8)
+    elif v in ("talk", "someone"):  # someone: the only person at a location
+        person, var, _ = d.meet("at" if v == "someone" else d.rng.choice(["name", "desc"]))
+        recipes.tell_person_topic(d, person, var, d.topic())
+    elif v == "answer":
+        person, var, _ = d.meet(d.rng.choice(["name", "desc"]))
+        recipes.answer(d, person, var)
     else:  # locate
         person, _, _ = d.meet(d.rng.choice(["name", "desc"]))
         recipes.found(d, person)

@@ -68,6 +68,16 @@ class Who:
         return f"the person {self.value}" if self.value else "the person"
 
     @property
+    def predicate(self) -> str:
+        """What a group of such people "are", for counting in the official word order ("how many people
+        in the kitchen are sitting / waving / wearing a red shirt / men")."""
+        if self.kind == "clothing":
+            return f"wearing {article(str(self.value))}"
+        if self.kind == "gender":
+            return next(plural for noun, plural in _GENDER_NOUN.values() if noun == self.value)
+        return str(self.value or "")
+
+    @property
     def group(self) -> str:
         """The plural, for counting: "people waving", "sitting people", "men"."""
         if self.kind == "pose":
@@ -77,6 +87,14 @@ class Who:
         if self.kind == "gender":
             return next(plural for noun, plural in _GENDER_NOUN.values() if noun == self.value)
         return f"people {self.value}" if self.value else "people"
+
+
+def who_plural(who: Who, noun: str = "persons") -> str:
+    """The plural of a gesture or pose description, as the 2024 generator counts them: "waving persons",
+    "persons raising their left arm", "sitting persons" (`noun` "people" gives "waving people")."""
+    if not who.value:
+        return noun
+    return f"{who.value} {noun}" if " " not in who.value else f"{noun} {who.value}"
 
 
 def unused_name(builder: WorldBuilder) -> str:
@@ -121,4 +139,4 @@ def who_phrase(rng: random.Random, who: Who, where: str = "", determiner: str | 
     return rng.choice(forms)
 
 
-__all__ = ["Who", "sample_who", "unused_name", "who_phrase"]
+__all__ = ["Who", "sample_who", "unused_name", "who_phrase", "who_plural"]

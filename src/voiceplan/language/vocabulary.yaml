@@ -2,29 +2,34 @@
 # it). Verb synonyms per action, person descriptors, and fixed phrases. Arena words (locations, objects,
 # names) come from the arena, not from here.
 verbs:
-  go: [go to, navigate to, move to]
-  take: [take, get, grasp, fetch, pick up]
-  bring: [bring, give, deliver]
-  place: [put, place]
-  find: [find, locate, look for]
-  guide: [guide, escort, take, lead, accompany]
-  follow: [follow]
-  meet: [meet, contact, get to know]
-  greet: [greet, salute, say hello to]
+  go: [go to, navigate to, move to, reach]
+  go_room: [go to, navigate to, enter, get into]   # GPSR/EGPSR $vbgor: to a room ("enter the kitchen")
+  take: [take, get, grasp, fetch, pick up, retrieve]
+  bring: [bring, give, deliver, hand, take, carry]
+  place: [put, place, leave, set]
+  find: [find, locate, look for, spot, pinpoint]
+  guide: [guide, escort, take, lead, accompany, conduct]
+  follow: [follow, come behind, go behind, come after, go after]
+  meet: [meet, contact, get to know, get acquainted with, face]
+  greet: [greet, salute, say hello to, handshake]
   tell: [tell, say]
   answer: [answer]
   count: [tell me how many]
   open: [open]
   close: [close]
   describe: [describe]
-  serve: [serve]
+  serve: [serve, arrange, distribute, provide]
   offer: [offer]
-  pour: [pour]
+  pour: [pour, serve]
   # older GPSR / EGPSR (commands/recipes.py): "... and come back to me", "store the cup in the cupboard"
   come_back: [come back, go back, return]
   store: [store, put away]
   introduce: [introduce]
+  # the 2024 generator's fourth greeting verb: the robot then says dialogue.introduce_yourself
+  introduce_yourself: [introduce yourself to]
   retrieve: [retrieve]
+  carry: [bring, take, carry]                # an object to a placement: "take the cola from the desk to the table"
+  report: [inform, report to]           # "count the drinks on the desk and inform me"
 poses: [sitting, standing, lying]
 gestures: [waving, raising their left arm, raising their right arm, pointing to the left, pointing to the right]
 colors: [blue, yellow, black, white, red, orange, gray]
@@ -52,7 +57,7 @@ tell_topics:
   - the day of the week
   - the day of the month
 # "bring me the cola from the desk": the verb with its indirect object, for bring-me commands.
-bring_me: [bring me, give me]
+bring_me: [bring me, give me, hand me]
 # "answer the question of ...", "answer their quiz": nouns for what answer_question answers.
 question_nouns: [question, quiz]
 # Words that join a command's parts ("find the cola in the kitchen then take it").

@@ -58,6 +58,7 @@ rules:
     - "<det> info=@desc_word person [<where>]"
     - "<det> info=@gender [<where>]"
     - "<det> person [<where>]"
+    - "someone [<where>]"              # GPSR "find someone at the couch"
   pronoun:
     - {form: "(them | him | her | they)", set: {pronoun: true}}
   pronoun_at:                          # "them in the office": look for the same person again elsewhere
@@ -78,6 +79,8 @@ rules:
     - "people <pdesc>"
     - "info=@desc_word people"
     - "info=@gender_plural"
+    - "persons <pdesc>"                # the 2024 generator's plural: "persons raising their left arm"
+    - "info=@desc_word persons"        # "waving persons", "sitting persons"
     - "people"
   place_verb:
     - "$place"
@@ -90,6 +93,7 @@ rules:
 clauses:
   go:
     - "$go [the] place=@place"
+    - "$go_room [the] place=@room"     # "enter the kitchen"
   come_back:
     - {form: "$come_back to me", set: {operator: true}}
     - "$come_back to [the] place=@place"
@@ -99,11 +103,13 @@ clauses:
   bring:
     - {form: "$bring_me obj=<object> [from the source=@place]", set: {to: {operator: true}}}
     - "<bring_verb> obj=<object_or_it> [from the source=@place] to to=<recipient>"
+    - "<bring_verb> to to=<who> obj=<object> [from the source=@place]"   # "bring to Mary at the bed the coke"
     - "$offer obj=<object> from the source=@place to to=<recipient>"
   place:
     - "<place_verb> obj=<object> and obj2=<object> [from the source=@place] on the dest=@place"
     - "<place_verb> obj=<object_or_it> [from the source=@place] on the dest=@place"
     - {form: "<place_verb> them on the dest=@place", set: {them: true}}
+    - "$carry obj=<object_or_it> [from the source=@place] to the dest=@place"   # "take the cola to the desk"
   pour:
     - "$pour obj=<object_or_it> [from the source=@place] into the container=@object on the dest=@place"
   find_object:
@@ -115,10 +121,12 @@ clauses:
     - "$count what=@category [there] are <place_phrase>"
     - "$count what=@category there are"
     - "count the what=@category [<place_phrase>] and tell me how many there are"
+    - "count the what=@category [<place_phrase>] and $report me"
   count_people:
     - "$count <group> [there] are [<place_phrase>] [there]"
     - "$count people [there] are <pdesc> [<place_phrase>] [there]"
     - "$count people <place_phrase> are <pdesc>"
+    - "$count people <place_phrase> are info=@gender_plural"     # GPSR "... in the kitchen are women"
     - "count the <group> [<place_phrase>] and tell me how many there are"
   tell_attribute:                      # describe a person, tell the operator (or another person)
     - {form: "tell me [what is] the attr=@attribute of about=<person>", set: {to: {operator: true}}}
@@ -134,6 +142,7 @@ clauses:
   tell_object:                         # find an object by a property, tell the operator which it is
     - "tell me (what is | which is) the obj=<object_core> (<place_phrase> | there)"
     - "tell me what the obj=<object_core> <place_phrase> is"
+    - "tell me whats the obj=<object_core> (<place_phrase> | there)"   # "what's", apostrophe normalised away
     - "tell me the name of the obj=<object_core> <place_phrase>"
     - {form: "tell me what it is", set: {obj: {it: true}}}
   ask_name:
@@ -143,8 +152,10 @@ clauses:
   tell_topic:
     - "$tell topic=@topic to to=<recipient>"
     - "tell to=<recipient> topic=@topic"
+    - {form: "$tell topic=@topic", set: {to: {pronoun: true}}}   # "find Angel and tell the time": to them
   answer:
     - "$answer the $question_nouns of who=<who>"
+    - "$answer a $question_nouns to who=<who>"     # GPSR "answer a question to the person at the desk"
     - {form: "$answer (<poss> | a) $question_nouns", set: {who: {pronoun: true}}}
   follow:
     - {form: "$follow me [to the dest=@place]", set: {who: {operator: true}}}
