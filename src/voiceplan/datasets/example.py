@@ -28,6 +28,8 @@ class Example(BaseModel):
     # Filled by the ASR noise stage: four hypotheses (likeliest first) and the noise regime.
     hypotheses: list[str] | None = None
     noise: dict[str, Any] | None = Field(default=None)
+    # Filled by the make_operator stage: which generated example this re-says, and with which template.
+    paraphrase: dict[str, Any] | None = Field(default=None)
 
     def to_record(self) -> dict[str, Any]:
         rec = self.model_dump(mode="json", exclude_none=True)

@@ -6,11 +6,19 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from voiceplan.arenas.model import load_arena
+from voiceplan.arenas.model import Arena, load_arena
 from voiceplan.commands.generate import generate_split
 from voiceplan.commands.legacy_common import nearest_in_map_check
+from voiceplan.datasets.example import Example
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.tracking import tracked_run
+
+
+def generate_examples(family: str, arena: Arena, size: int, seed: int, split: str,
+                      map_omit_share: float) -> tuple[list[Example], dict[str, Any]]:
+    """One split as the pipeline makes every generated split (also the operator splits' sources)."""
+    # Executability is the simulator's verdict, given once by the check_ground_truth stage.
+    return generate_split(family, arena, size, seed, split, map_omit_share, check=nearest_in_map_check(arena))
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
@@ -22,10 +30,8 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     with tracked_run("generate_commands", params, cfg) as run_log:
         for split, split_spec in spec.splits.items():
             arena = load_arena(cfg.arenas[split_spec.arena])
-            # Executability is the simulator's verdict, given once by the check_ground_truth stage.
-            examples, report = generate_split(split_spec.family, arena, int(split_spec.size), int(cfg.seed),
-                                              split, float(spec.map_omit_share),
-                                              check=nearest_in_map_check(arena))
+            examples, report = generate_examples(split_spec.family, arena, int(split_spec.size), int(cfg.seed),
+                                                 split, float(spec.map_omit_share))
             path = out_dir / f"{split}.jsonl"
             write_jsonl(path, (e.to_record() for e in examples))
             reports[split] = report
