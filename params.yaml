@@ -829,6 +829,31 @@ data:
     max_per_split: null
     map_omit_share: 0.0
     out_dir: data/alfred
+  operator:
+    out_dir: data/operator
+    source_seed: 1
+    eval_splits:
+      operator_gpsr2018:
+        arena: seen
+        families:
+          gpsr: 90
+          egpsr: 119
+          gpsr2024: 108
+      operator_robocup2024:
+        arena: unseen
+        families:
+          gpsr2024: 324
+    train:
+      split: operator_train
+      arena: seen
+      sources:
+      - gpsr_train
+      - egpsr_train
+    leak_check:
+    - gpsr_train
+    - egpsr_train
+    - alfred_train
+    max_tries: 5
 noise:
   wer_levels:
   - 0.0
@@ -901,6 +926,11 @@ eval:
   - alfred_train
   - alfred_valid_seen
   - alfred_valid_unseen
+  operator_splits:
+  - operator_gpsr2018
+  - operator_robocup2024
+  operator_planners:
+  - rule
 seed: 0
 paths:
   data: data
@@ -917,4 +947,8 @@ profile:
     gpsr2024_unseen: 200
     alfred_max_per_split: null
     catastrophic_train: 689
+    operator_gpsr: 90
+    operator_egpsr: 119
+    operator_gpsr2024_seen: 108
+    operator_gpsr2024_unseen: 324
     spoken_per_split: 10

@@ -21,3 +21,28 @@ alfred:
   max_per_split: ${profile.sizes.alfred_max_per_split}
   map_omit_share: 0.0
   out_dir: ${paths.data}/alfred
+
+operator:
+  # Commands as people say them (src/voiceplan/operator, docs/data.md "Operator splits"): fresh generated
+  # examples re-said with the held-out templates (templates_eval.yaml) make the eval splits; the training
+  # splits re-said with the disjoint templates_train.yaml make operator_train (LLM augmentation).
+  out_dir: ${paths.data}/operator
+  # the eval splits' source examples come from their own seed, so they are not the generated eval splits'
+  source_seed: 1
+  eval_splits:
+    # split -> arena (arenas.seen / arenas.unseen) and how many source examples per family
+    operator_gpsr2018:
+      arena: seen
+      families: {gpsr: "${profile.sizes.operator_gpsr}", egpsr: "${profile.sizes.operator_egpsr}",
+                 gpsr2024: "${profile.sizes.operator_gpsr2024_seen}"}
+    operator_robocup2024:
+      arena: unseen
+      families: {gpsr2024: "${profile.sizes.operator_gpsr2024_unseen}"}
+  train:
+    split: operator_train
+    arena: seen
+    sources: [gpsr_train, egpsr_train]
+  # no eval command (normalised) may equal a command of these splits or of operator_train
+  leak_check: [gpsr_train, egpsr_train, alfred_train]
+  # renderings tried per example before it is dropped (a leak, or no template says its meaning)
+  max_tries: 5

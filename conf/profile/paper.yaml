@@ -9,6 +9,11 @@ profile:
     gpsr2024_unseen: 200
     alfred_max_per_split: null
     catastrophic_train: 689
+    # operator splits (data.operator): source examples per family; the stage keeps those it can re-say
+    operator_gpsr: 90
+    operator_egpsr: 119
+    operator_gpsr2024_seen: 108
+    operator_gpsr2024_unseen: 324
     spoken_per_split: 200
 noise:
   spoken:

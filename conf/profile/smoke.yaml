@@ -9,6 +9,11 @@ profile:
     gpsr2024_unseen: 15
     alfred_max_per_split: 12     # null: every trajectory
     catastrophic_train: 6
+    # operator splits (data.operator): source examples per family; the stage keeps those it can re-say
+    operator_gpsr: 9
+    operator_egpsr: 17
+    operator_gpsr2024_seen: 18
+    operator_gpsr2024_unseen: 18
     spoken_per_split: 2
 noise:
   spoken:

@@ -14,6 +14,8 @@ def dataset_path(cfg: DictConfig, split: str) -> Path:
         return Path(cfg.data.commands.out_dir) / f"{split}.jsonl"
     if split.startswith("alfred_"):
         return Path(cfg.data.alfred.out_dir) / f"{split}.jsonl"
+    if split in cfg.data.operator.eval_splits or split == cfg.data.operator.train.split:
+        return Path(cfg.data.operator.out_dir) / f"{split}.jsonl"
     raise ValueError(f"unknown split {split!r}")
 
 
@@ -32,4 +34,8 @@ def split_arena(cfg: DictConfig, split: str):
 
     if split in cfg.data.commands.splits:
         return load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
+    if split in cfg.data.operator.eval_splits:
+        return load_arena(cfg.arenas[cfg.data.operator.eval_splits[split].arena])
+    if split == cfg.data.operator.train.split:
+        return load_arena(cfg.arenas[cfg.data.operator.train.arena])
     return None
