@@ -76,10 +76,52 @@ stages:
       - src/voiceplan/sim
       - data/commands
       - data/alfred
+      - data/operator
     params:
       - eval.splits
+      - eval.operator_splits
     metrics:
       - reports/metrics/ground_truth.json:
+          cache: false
+
+  make_operator:
+    cmd: python stages/make_operator.py --from-params
+    deps:
+      - stages/make_operator.py
+      - src/voiceplan/pipeline/make_operator.py
+      - src/voiceplan/pipeline/generate_commands.py
+      - src/voiceplan/operator
+      - src/voiceplan/commands
+      - src/voiceplan/arenas
+      - data/commands
+      - data/alfred
+    params:
+      - seed
+      - arenas
+      - data.commands.map_omit_share
+      - data.operator
+    outs:
+      - data/operator
+      - reports/datasets/operator.json:
+          cache: false
+
+  evaluate_operator:
+    cmd: python stages/evaluate_operator.py --from-params
+    deps:
+      - stages/evaluate_operator.py
+      - src/voiceplan/pipeline/evaluate_operator.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/planners
+      - src/voiceplan/sim
+      - data/operator
+    params:
+      - eval.operator_splits
+      - eval.operator_planners
+    metrics:
+      - reports/metrics/operator.json:
+          cache: false
+    outs:
+      - reports/tables/operator.md:
           cache: false
 
   inject_noise:

@@ -31,8 +31,10 @@ def check_split(examples: list) -> dict[str, Any]:
 def run(cfg: DictConfig) -> dict[str, Any]:
     metrics: dict[str, Any] = {}
     failures: dict[str, list] = {}
-    with tracked_run("check_ground_truth", {"eval.splits": list(cfg.eval.splits)}, cfg) as run_log:
-        for split in cfg.eval.splits:
+    # the generated and converted splits, then the operator splits re-said from fresh generated examples
+    splits = [*cfg.eval.splits, *cfg.eval.operator_splits]
+    with tracked_run("check_ground_truth", {"eval.splits": splits}, cfg) as run_log:
+        for split in splits:
             result = check_split(load_examples(dataset_path(cfg, split)))
             metrics[split] = {"n": result["n"], "sr": result["sr"]}
             if result["failures"]:
