@@ -1,0 +1,59 @@
+"""The operator splits as the make_operator stage writes them (profile smoke, built in a temp folder)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from voiceplan.operator import normalise_command
+from voiceplan.pipeline.datasets import dataset_path, load_examples
+
+from operator_smoke import build
+
+EVAL = ("operator_gpsr2018", "operator_robocup2024")
+
+
+def test_operator_ground_truth_simulates(operator_data):
+    from voiceplan.pipeline.check_ground_truth import check_split
+
+    for split in (*EVAL, "operator_train"):
+        examples = load_examples(dataset_path(operator_data, split))
+        assert examples, split
+        result = check_split(examples)
+        assert result["sr"] == 1.0, result["failures"][:3]
+
+
+def test_operator_keeps_the_source_ground_truth(operator_data):
+    sources = {e.id: e for s in ("gpsr_train", "egpsr_train") for e in load_examples(dataset_path(operator_data, s))}
+    for example in load_examples(dataset_path(operator_data, "operator_train")):
+        source = sources[example.paraphrase["of"]]
+        assert example.plan == source.plan and example.goals == source.goals and example.world == source.world
+        assert example.command != source.command and example.paraphrase["templates"] == "train"
+
+
+def test_no_eval_command_is_in_a_training_split(operator_data, root):
+    training = set()
+    for split in ("gpsr_train", "egpsr_train", "operator_train"):
+        training |= {normalise_command(e.command) for e in load_examples(dataset_path(operator_data, split))}
+    alfred = root / "data" / "alfred" / "alfred_train.jsonl"  # the pipeline's own ALFRED split, when made
+    if alfred.exists():
+        training |= {normalise_command(e.command) for e in load_examples(alfred)}
+    for split in EVAL:
+        leaked = [e.command for e in load_examples(dataset_path(operator_data, split))
+                  if normalise_command(e.command) in training]
+        assert not leaked, f"{split}: {leaked[:3]}"
+
+
+def test_every_source_task_type_is_covered(operator_data):
+    from voiceplan.commands.registry import task_kinds
+
+    gpsr2018 = {(e.source, e.task_type) for e in load_examples(dataset_path(operator_data, "operator_gpsr2018"))}
+    assert gpsr2018 == {(f, k) for f in ("gpsr", "egpsr", "gpsr2024") for k in task_kinds(f)}
+    robocup = {(e.source, e.task_type) for e in load_examples(dataset_path(operator_data, "operator_robocup2024"))}
+    assert robocup == {("gpsr2024", k) for k in task_kinds("gpsr2024")}
+
+
+def test_same_seed_gives_byte_identical_files(operator_data, tmp_path):
+    again = build(tmp_path)
+    for split in (*EVAL, "operator_train"):
+        a = Path(dataset_path(operator_data, split)).read_bytes()
+        b = Path(dataset_path(again, split)).read_bytes()
+        assert a == b, split
