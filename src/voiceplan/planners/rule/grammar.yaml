@@ -21,7 +21,7 @@ lexicon:
   # the parser's own phrases: type -> {surface: canonical value}
   phrases:
     attribute: {gender: gender, clothing: clothing}
-    objref: {object: object, something: object, anything: object}
+    objref: {object: object, something: object, anything: object, thing: object, item: object}
     category: {objects: object}
     gender_plural: {men: man, women: woman, boys: boy, girls: girl}
 
@@ -86,6 +86,16 @@ rules:
   bring_verb:
     - "$bring"
     - "$serve"
+    - "hand"
+  # everyday words for the same actions (issue 10: commands as people say them)
+  take_verb:
+    - "$take"
+    - "$retrieve"
+    - "grab"
+  what_is:
+    - "(whats | what is | which is)"
+  pdesc_at:                            # "who is sitting in the office": a person by what they do, and where
+    - "<pdesc> [<where>]"
 
 clauses:
   go:
@@ -95,10 +105,13 @@ clauses:
     - "$come_back to [the] place=@place"
   take:
     - "$take obj=<object> and obj2=<object> from the source=@place"
-    - "($take | $retrieve) obj=<object_or_it> [from the source=@place]"
+    - "<take_verb> obj=<object_or_it> [from the source=@place]"
   bring:
     - {form: "$bring_me obj=<object> [from the source=@place]", set: {to: {operator: true}}}
-    - "<bring_verb> obj=<object_or_it> [from the source=@place] to to=<recipient>"
+    - {form: "hand me obj=<object> [from the source=@place]", set: {to: {operator: true}}}
+    - {form: "<take_verb> obj=<object> [from the source=@place] for me", set: {to: {operator: true}}}
+    - {form: "(i need | i want | id like | can i have) obj=<object> [from the source=@place]", set: {to: {operator: true}}}
+    - "<bring_verb> obj=<object_or_it> [over] [from the source=@place] to to=<recipient>"
     - "$offer obj=<object> from the source=@place to to=<recipient>"
   place:
     - "<place_verb> obj=<object> and obj2=<object> [from the source=@place] on the dest=@place"
@@ -115,11 +128,14 @@ clauses:
     - "$count what=@category [there] are <place_phrase>"
     - "$count what=@category there are"
     - "count the what=@category [<place_phrase>] and tell me how many there are"
+    - "how many what=@category are there [<place_phrase>]"
   count_people:
     - "$count <group> [there] are [<place_phrase>] [there]"
     - "$count people [there] are <pdesc> [<place_phrase>] [there]"
     - "$count people <place_phrase> are <pdesc>"
     - "count the <group> [<place_phrase>] and tell me how many there are"
+    - "how many <group> are there [<place_phrase>]"
+    - "how many people are <pdesc> [<place_phrase>]"
   tell_attribute:                      # describe a person, tell the operator (or another person)
     - {form: "tell me [what is] the attr=@attribute of about=<person>", set: {to: {operator: true}}}
     - {form: "tell me what about=<who> is wearing", set: {attr: clothing, to: {operator: true}}}
@@ -129,10 +145,13 @@ clauses:
     - {form: "tell me if <subj_is> sitting standing or lying", set: {attr: pose, about: {pronoun: true}, to: {operator: true}}}
     - {form: "tell me <poss> attr=@attribute", set: {about: {pronoun: true}, to: {operator: true}}}
     - {form: "$describe the attr=@attribute of about=<person> to me", set: {to: {operator: true}}}
+    - {form: "<what_is> the attr=@attribute of about=<person>", set: {to: {operator: true}}}
+    - {form: "who is about=<pdesc_at>", set: {attr: name, to: {operator: true}}}
     - "$tell the attr=@attribute of about=<who> to to=<who>"
     - "tell to=<who> the attr=@attribute of about=<who>"
   tell_object:                         # find an object by a property, tell the operator which it is
     - "tell me (what is | which is) the obj=<object_core> (<place_phrase> | there)"
+    - "<what_is> the obj=<object_core> (<place_phrase> | there)"
     - "tell me what the obj=<object_core> <place_phrase> is"
     - "tell me the name of the obj=<object_core> <place_phrase>"
     - {form: "tell me what it is", set: {obj: {it: true}}}
@@ -149,6 +168,7 @@ clauses:
   follow:
     - {form: "$follow me [to the dest=@place]", set: {who: {operator: true}}}
     - "$follow who=<person> [from the source=@place] [to the dest=@place]"
+    - "go after who=<person> [from the source=@place] [to the dest=@place]"
   guide:
     - "$guide who=<person> [from the source=@place] to the dest=@place"
   offer_all:
