@@ -86,8 +86,10 @@ rules:
   bring_verb:
     - "$bring"
     - "$serve"
-    - "hand"
-  # everyday words for the same actions (issue 10: commands as people say them)
+  # everyday forms of issue 10 ("could you grab a cola from the kitchen for me", "I need the sponge, please",
+  # "what's the heaviest thing on the shelf?", "who is sitting in the office?", "... and go after him"). Other
+  # synonyms (hand, search for, say hi to, ...) are left out on purpose: the held-out operator templates use
+  # them, and adding them after reading those templates would make the operator measurement no longer blind.
   take_verb:
     - "$take"
     - "$retrieve"
@@ -106,9 +108,9 @@ clauses:
   take:
     - "$take obj=<object> and obj2=<object> from the source=@place"
     - "<take_verb> obj=<object_or_it> [from the source=@place]"
+    - "pick obj=<object_or_it> up [from the source=@place]"
   bring:
     - {form: "$bring_me obj=<object> [from the source=@place]", set: {to: {operator: true}}}
-    - {form: "hand me obj=<object> [from the source=@place]", set: {to: {operator: true}}}
     - {form: "<take_verb> obj=<object> [from the source=@place] for me", set: {to: {operator: true}}}
     - {form: "(i need | i want | id like | can i have) obj=<object> [from the source=@place]", set: {to: {operator: true}}}
     - "<bring_verb> obj=<object_or_it> [over] [from the source=@place] to to=<recipient>"
@@ -136,6 +138,7 @@ clauses:
     - "count the <group> [<place_phrase>] and tell me how many there are"
     - "how many <group> are there [<place_phrase>]"
     - "how many people are <pdesc> [<place_phrase>]"
+    - "how many people <place_phrase> are <pdesc>"
   tell_attribute:                      # describe a person, tell the operator (or another person)
     - {form: "tell me [what is] the attr=@attribute of about=<person>", set: {to: {operator: true}}}
     - {form: "tell me what about=<who> is wearing", set: {attr: clothing, to: {operator: true}}}
