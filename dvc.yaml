@@ -1,6 +1,21 @@
 # The whole data flow. Each stage is a thin Hydra app (stages/) calling one library function;
 # params come from params.yaml, composed from conf/ (`dvc exp run` or `make params`).
 # Plots are declared once here (the files are stage outputs below); `dvc plots show` renders them.
+#
+# Kills: no output sets `persist: true`, on purpose. DVC deletes a stage's outputs before running it, so a
+# killed stage leaves them missing (never half-written: voiceplan.io writes atomically); `dvc status`
+# reports that and `dvc repro` restores them, from the run cache when these deps/params ran before, else by
+# rerunning the (deterministic) stage. Per stage we weighed `persist: true` (a kill keeps the previous
+# outputs) against that, and the run cache wins for every stage here: persist turns the run cache off for
+# the whole stage (dvc/stage/cache.py: _can_hash), and the directory outputs (data/commands, data/alfred,
+# data/noisy, data/spoken) would keep stale files from an earlier config (e.g. a split since removed);
+# the git-tracked reports are small and rewritten by the same run. The expensive stages (spoken,
+# evaluate_baseline) gain most from the run cache. Temp files a kill leaves are ignored (.dvcignore) and
+# removed when the next stage starts (voiceplan/runner/stage.py); MLflow runs it left RUNNING are marked
+# KILLED then (voiceplan/tracking).
+#
+# Each stage lists as deps the voiceplan code it imports (tests/test_dvc_deps.py computes the import closure
+# of stages/<stage>.py and fails on a module no dep covers, or a src dep the stage never imports).
 plots:
   - datasets:
       template: bar_horizontal
@@ -19,9 +34,18 @@ stages:
     cmd: python stages/generate_commands.py --from-params
     deps:
       - stages/generate_commands.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/generate_commands.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/commands
+      - src/voiceplan/language
       - src/voiceplan/arenas
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
       - src/voiceplan/plans
       - src/voiceplan/world
     params:
@@ -37,8 +61,20 @@ stages:
     cmd: python stages/convert_alfred.py --from-params
     deps:
       - stages/convert_alfred.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/convert_alfred.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/alfred
+      - src/voiceplan/arenas
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/world
     params:
       - seed
@@ -52,11 +88,21 @@ stages:
     cmd: python stages/summarize_datasets.py --from-params
     deps:
       - stages/summarize_datasets.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/summarize_datasets.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/figures.py
+      - src/voiceplan/reporting/tables.py
       - reports/datasets/commands.json
       - reports/datasets/alfred.json
     params:
       - profile.name
+      - splits.all
     metrics:
       - reports/metrics/datasets.json:
           cache: false
@@ -72,8 +118,21 @@ stages:
     cmd: python stages/check_ground_truth.py --from-params
     deps:
       - stages/check_ground_truth.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/check_ground_truth.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/world
       - data/commands
       - data/alfred
       - data/operator
@@ -88,11 +147,21 @@ stages:
     cmd: python stages/make_operator.py --from-params
     deps:
       - stages/make_operator.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/make_operator.py
       - src/voiceplan/pipeline/generate_commands.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/operator
       - src/voiceplan/commands
+      - src/voiceplan/language
+      - src/voiceplan/datasets
       - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
       - data/commands
       - data/alfred
     params:
@@ -109,10 +178,24 @@ stages:
     cmd: python stages/evaluate_operator.py --from-params
     deps:
       - stages/evaluate_operator.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate_operator.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/evaluation
-      - src/voiceplan/planners
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/language
       - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
       - data/operator
     params:
       - eval.operator_splits
@@ -128,9 +211,23 @@ stages:
     cmd: python stages/inject_noise.py --from-params
     deps:
       - stages/inject_noise.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/inject_noise.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/asr/__init__.py
       - src/voiceplan/asr/noise.py
       - src/voiceplan/asr/phonetic.py
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/world
       - data/commands
       - data/alfred
     params:
@@ -146,10 +243,24 @@ stages:
     cmd: python stages/evaluate_baseline.py --from-params
     deps:
       - stages/evaluate_baseline.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate_baseline.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
       - src/voiceplan/evaluation
-      - src/voiceplan/planners
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/language
       - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
       - data/commands
       - data/alfred
       - data/noisy
@@ -159,6 +270,7 @@ stages:
       - noise.wer_levels
       - noise.eval_splits
       - noise.spoken.splits
+      - eval.baseline
     metrics:
       - reports/metrics/baseline.json:
           cache: false
@@ -180,17 +292,35 @@ stages:
     cmd: python stages/spoken.py --from-params
     deps:
       - stages/spoken.py
+      - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/spoken.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/asr/__init__.py
       - src/voiceplan/asr/speech.py
       - src/voiceplan/asr/recognize.py
       - src/voiceplan/asr/diverse_beam.py
       - src/voiceplan/asr/models.py
+      - src/voiceplan/asr/models.yaml
       - src/voiceplan/asr/spoken.py
+      - src/voiceplan/asr/noise.py
+      - src/voiceplan/asr/phonetic.py
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/world
       - data/commands
     params:
       - seed
       - noise.n_hypotheses
       - noise.spoken
+      - asr
     outs:
       - data/spoken
     metrics:

@@ -3,12 +3,15 @@
 defaults:
   - env@arenas.seen: gpsr2018        # training arena
   - env@arenas.unseen: robocup2024   # generalisation arena
+  - splits: default
   - data: default
   - noise: default
+  - asr: base                         # the recogniser: base | tiny
   - model: smollm2
   - adaptation: lora_gcd
   - train: default
   - eval: default
+  - limits: default                 # bounds on one input's work in the CLI tools
   - _self_
   # last, so a profile may also set other groups' knobs: smoke (tests) | quick (CPU default, `make repro`)
   # | paper (Table I sizes, full budget)

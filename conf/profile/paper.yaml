@@ -15,6 +15,5 @@ profile:
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
     spoken_per_split: 200
-noise:
-  spoken:
-    diverse: true           # as in the paper (Vijayakumar et al. diverse beam search)
+asr:
+  diverse: true           # as in the paper (Vijayakumar et al. diverse beam search)

@@ -1,5 +1,8 @@
 # @package _global_
 # A handful of everything: the same code paths as `quick`, in seconds (used by `make test`).
+defaults:
+  - override /asr: tiny   # the small recogniser, plain beam search: seconds, not minutes
+
 profile:
   name: smoke
   sizes:
@@ -15,7 +18,3 @@ profile:
     operator_gpsr2024_seen: 18
     operator_gpsr2024_unseen: 18
     spoken_per_split: 2
-noise:
-  spoken:
-    model: tiny.en          # the small recogniser, plain beam search: seconds, not minutes
-    diverse: false

@@ -4,7 +4,7 @@ from __future__ import annotations
 from pathlib import Path
 
 from voiceplan.operator import normalise_command
-from voiceplan.pipeline.datasets import dataset_path, load_examples
+from voiceplan.datasets.splits import dataset_path, load_examples
 
 from operator_smoke import build
 

@@ -22,7 +22,7 @@ from typing import Any
 import yaml
 
 from voiceplan.arenas.model import Arena
-from voiceplan.commands.vocabulary import vocabulary
+from voiceplan.language.vocabulary import vocabulary
 from voiceplan.datasets.example import Example
 from voiceplan.operator.frames import Person, canonical_slots, signature
 

@@ -3,7 +3,7 @@
 # Format: paraphrase.py's docstring. Cores: key = a regular expression over the plan signature
 # (frames.signature); a core's {slots} must be exactly the example's canonical slots. A core ending in "?"
 # is a question, one starting "i " or "!" a statement (neither gets a wrapper); "!" is not spoken.
-# Verbs here are chosen away from the generators' (vocabulary.yaml): grab, hand, carry, set, leave, search,
+# Verbs here are chosen away from the generators' (language/vocabulary.yaml): grab, hand, carry, set, leave, search,
 # track down, spot, show the way, walk, go after, keep up with, say hi, shut, get ... open, fill.
 p:
   wrapper: 0.6        # an imperative core gets a politeness wrapper

@@ -11,10 +11,9 @@ from typing import Any
 from omegaconf import DictConfig
 
 from voiceplan.datasets.example import Example
-from voiceplan.evaluation import evaluate_planner
+from voiceplan.evaluation import REPORTED, evaluate_planner
 from voiceplan.io import write_json
-from voiceplan.pipeline.datasets import dataset_path, load_examples, split_arena
-from voiceplan.pipeline.evaluate_baseline import REPORTED
+from voiceplan.datasets.splits import dataset_path, load_examples, split_arena
 from voiceplan.planners import get_planner
 from voiceplan.reporting.tables import markdown_table, write_markdown
 from voiceplan.tracking import tracked_run

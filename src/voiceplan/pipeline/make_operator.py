@@ -15,7 +15,7 @@ from omegaconf import DictConfig, OmegaConf
 from voiceplan.arenas.model import load_arena
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.operator import load_templates, normalised_commands, resay
-from voiceplan.pipeline.datasets import dataset_path, load_examples
+from voiceplan.datasets.splits import dataset_path, load_examples
 from voiceplan.pipeline.generate_commands import generate_examples
 from voiceplan.tracking import tracked_run
 
