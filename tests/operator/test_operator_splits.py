@@ -6,7 +6,7 @@ from pathlib import Path
 from voiceplan.operator import normalise_command
 from voiceplan.datasets.splits import dataset_path, load_examples
 
-from operator_smoke import build
+from operator_smoke import build, with_alfred
 
 EVAL = ("operator_gpsr2018", "operator_robocup2024")
 
@@ -29,17 +29,33 @@ def test_operator_keeps_the_source_ground_truth(operator_data):
         assert example.command != source.command and example.paraphrase["templates"] == "train"
 
 
-def test_no_eval_command_is_in_a_training_split(operator_data, root):
+def test_no_eval_command_is_in_a_training_split(operator_data):
     training = set()
-    for split in ("gpsr_train", "egpsr_train", "operator_train"):
+    for split in ("gpsr_train", "egpsr_train", "operator_train", "alfred_train"):
+        if split == "alfred_train" and not with_alfred():
+            continue  # ALFRED's tree is absent here: its free-form instructions are not compared
         training |= {normalise_command(e.command) for e in load_examples(dataset_path(operator_data, split))}
-    alfred = root / "data" / "alfred" / "alfred_train.jsonl"  # the pipeline's own ALFRED split, when made
-    if alfred.exists():
-        training |= {normalise_command(e.command) for e in load_examples(alfred)}
     for split in EVAL:
         leaked = [e.command for e in load_examples(dataset_path(operator_data, split))
                   if normalise_command(e.command) in training]
         assert not leaked, f"{split}: {leaked[:3]}"
+
+
+def test_a_leaking_rendering_is_drawn_again():
+    import random
+
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.operator import load_templates, paraphrase, resay
+    from voiceplan.pipeline.generate_commands import generate_examples
+
+    arena = load_arena("gpsr2018")
+    sources, _ = generate_examples("gpsr", arena, 9, 5, "leak_test", 0.0)
+    first, _ = resay(sources, load_templates("eval"), arena, "leak", 0)
+    forbidden = {normalise_command(e.command) for e in first}
+    again, report = resay(sources, load_templates("eval"), arena, "leak", 0, forbidden=forbidden)
+    assert report["redrawn"] >= len(first) - report["dropped"].get("same as a training or earlier command", 0)
+    assert not {normalise_command(e.command) for e in again} & forbidden
+    assert paraphrase(sources[0], load_templates("eval"), arena, random.Random(0)) is not None
 
 
 def test_every_source_task_type_is_covered(operator_data):

@@ -69,3 +69,14 @@ def test_smoke_runs_are_tracked(smoke_repo):
     assert runs and runs[0].data.tags["dvc_experiment"] == "workspace"
     assert "git_revision" in runs[0].data.tags
     assert runs[0].data.metrics["gpsr_train.kept"] > 0
+
+
+def test_smoke_repro_makes_and_scores_the_operator_splits(smoke_repo):
+    repo, _ = smoke_repo
+    made = yaml.safe_load((repo / "reports/datasets/operator.json").read_text())
+    truth = yaml.safe_load((repo / "reports/metrics/ground_truth.json").read_text())
+    scored = yaml.safe_load((repo / "reports/metrics/operator.json").read_text())
+    for split in ("operator_gpsr2018", "operator_robocup2024"):
+        assert made[split]["kept"] > 0 and truth[split]["sr"] == 1.0
+        assert scored["rule"][split]["n"] == made[split]["kept"]
+    assert made["operator_train"]["kept"] > 0
