@@ -73,3 +73,12 @@ def test_same_seed_gives_byte_identical_files(operator_data, tmp_path):
         a = Path(dataset_path(operator_data, split)).read_bytes()
         b = Path(dataset_path(again, split)).read_bytes()
         assert a == b, split
+
+
+def test_eval_splits_use_every_phenomenon(operator_data):
+    import json
+
+    report = json.loads((Path(operator_data.paths.reports) / "datasets" / "operator.json").read_text())
+    used = {p for split in EVAL for p in report[split]["phenomena"]}
+    assert used >= {"question", "statement", "imperative", "wrapper", "prefix", "filler", "restart", "loose",
+                    "drop_article"}

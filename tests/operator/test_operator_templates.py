@@ -52,7 +52,7 @@ def test_paraphrase_is_deterministic_and_differs_from_the_source():
     first = [paraphrase(e, t, world, random.Random(e.id)) for e in examples]
     again = [paraphrase(e, t, world, random.Random(e.id)) for e in examples]
     assert first == again
-    assert all(normalise_command(p[0]) != normalise_command(e.command) for p, e in zip(first, examples))
+    assert all(normalise_command(p.command) != normalise_command(e.command) for p, e in zip(first, examples))
 
 
 def test_normalise_command_drops_case_punctuation_and_fillers():

@@ -21,6 +21,7 @@ The eval templates make the held-out `operator_*` splits; the training templates
 make `operator_train` for augmentation (`build.resay`; stage `make_operator`).
 """
 from voiceplan.operator.build import normalised_commands, resay
-from voiceplan.operator.paraphrase import TemplateSet, load_templates, normalise_command, paraphrase
+from voiceplan.operator.paraphrase import Paraphrase, TemplateSet, load_templates, normalise_command, paraphrase
 
-__all__ = ["TemplateSet", "load_templates", "normalise_command", "normalised_commands", "paraphrase", "resay"]
+__all__ = ["Paraphrase", "TemplateSet", "load_templates", "normalise_command", "normalised_commands", "paraphrase",
+           "resay"]

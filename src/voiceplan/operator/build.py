@@ -25,6 +25,7 @@ def resay(sources: Iterable[Example], templates: TemplateSet, arena: Arena, spli
     said: set[str] = set()
     out: list[Example] = []
     dropped: Counter[str] = Counter()
+    phenomena: Counter[str] = Counter()
     redrawn = 0
     for source in sources:
         rng = random.Random(f"{seed}/{templates.name}/{split}/{source.id}")
@@ -33,23 +34,23 @@ def resay(sources: Iterable[Example], templates: TemplateSet, arena: Arena, spli
             if result is None:
                 dropped[f"no {templates.name} template: {source.source}/{source.task_type}"] += 1
                 break
-            command, core = result
-            key = normalise_command(command)
+            key = normalise_command(result.command)
             if key in forbidden or key in said:
                 redrawn += 1
                 continue
             said.add(key)
+            phenomena.update(result.phenomena)
             out.append(source.model_copy(update={
-                "id": f"{split}/{len(out):04d}", "split": split, "command": command,
+                "id": f"{split}/{len(out):04d}", "split": split, "command": result.command,
                 "paraphrase": {"of": source.id, "original": source.command, "templates": templates.name,
-                               "core": core},
+                               "core": result.core, "phenomena": list(result.phenomena)},
             }))
             break
         else:
             dropped["same as a training or earlier command"] += 1
     report = {"split": split, "templates": templates.name, "arena": arena.name, "kept": len(out),
               "sources": len(out) + sum(dropped.values()), "redrawn": redrawn,
-              "dropped": dict(sorted(dropped.items())),
+              "dropped": dict(sorted(dropped.items())), "phenomena": dict(sorted(phenomena.items())),
               "by_task_type": dict(sorted(Counter(f"{e.source}/{e.task_type}" for e in out).items()))}
     return out, report
 

@@ -111,6 +111,7 @@ class Renderer:
 
     def __init__(self, templates: TemplateSet, arena: Arena, rng: random.Random) -> None:
         self.t, self.arena, self.rng = templates, arena, rng
+        self.applied: set[str] = set()  # which phenomena this rendering used (for the split's report)
         self.rooms = set(arena.rooms)
         self.placements = {loc.name for loc in arena.placements}
         self.categories = {c.name: c.singular for c in arena.categories}
@@ -118,7 +119,10 @@ class Renderer:
         self.plurals = {c.singular: c.name for c in arena.categories} | {c.name: c.name for c in arena.categories}
 
     def _chance(self, key: str) -> bool:
-        return self.rng.random() < float(self.t.p.get(key, 0.0))
+        hit = self.rng.random() < float(self.t.p.get(key, 0.0))
+        if hit:
+            self.applied.add(key)
+        return hit
 
     def place(self, name: str, mod: str | None) -> str:
         said = name
@@ -191,6 +195,7 @@ class Renderer:
     def command(self, core: Core, slots: dict[str, Any]) -> str:
         """The whole utterance: the core, its politeness wrapper or prefix, then disfluencies."""
         text = self.fill(core, slots)
+        self.applied.add({"ask": "question", "state": "statement", "do": "imperative"}[core.form])
         if core.form == "do" and self._chance("wrapper"):
             text = self.rng.choice(self.t.wrappers).replace("{core}", text)
         elif core.form != "do" and self._chance("prefix"):
@@ -227,14 +232,22 @@ class Renderer:
         return self.rng.choice(self.t.restarts).format(head=head, filler=self.rng.choice(self.t.fillers)) + text
 
 
-def paraphrase(example: Example, templates: TemplateSet, arena: Arena, rng: random.Random) -> tuple[str, str] | None:
-    """(command, core text) for `example` in the set's style, or None when no core says its meaning."""
+@dataclass(frozen=True)
+class Paraphrase:
+    command: str
+    core: str                      # the template core it was made from
+    phenomena: tuple[str, ...]     # what it used: question/statement/imperative, wrapper, filler, restart, loose...
+
+
+def paraphrase(example: Example, templates: TemplateSet, arena: Arena, rng: random.Random) -> Paraphrase | None:
+    """`example` said in the set's style, or None when no core says its meaning."""
     cores = applicable(templates, example)
     if not cores:
         return None
     core = rng.choice(cores)
-    slots = canonical_slots(example.frame, vocabulary())
-    return Renderer(templates, arena, rng).command(core, slots), core.text
+    renderer = Renderer(templates, arena, rng)
+    command = renderer.command(core, canonical_slots(example.frame, vocabulary()))
+    return Paraphrase(command, core.text, tuple(sorted(renderer.applied)))
 
 
 FILLER_WORDS = ("uh", "um", "er", "erm", "hmm", "ah")
