@@ -82,3 +82,16 @@ def test_eval_splits_use_every_phenomenon(operator_data):
     used = {p for split in EVAL for p in report[split]["phenomena"]}
     assert used >= {"question", "statement", "imperative", "wrapper", "prefix", "filler", "restart", "loose",
                     "drop_article"}
+
+
+def test_missing_inputs_are_a_clear_stage_error(tmp_path):
+    import pytest
+
+    from operator_smoke import smoke_cfg
+    from voiceplan.pipeline import evaluate_operator, make_operator
+    from voiceplan.runner.stage import StageError
+
+    cfg = smoke_cfg(tmp_path)
+    for stage in (make_operator, evaluate_operator):
+        with pytest.raises(StageError, match="No such file"):
+            stage.run(cfg)

@@ -16,6 +16,7 @@ from voiceplan.io import write_json
 from voiceplan.datasets.splits import dataset_path, load_examples, split_arena
 from voiceplan.planners import get_planner
 from voiceplan.reporting.tables import markdown_table, write_markdown
+from voiceplan.runner.stage import StageError
 from voiceplan.tracking import tracked_run
 
 
@@ -30,6 +31,13 @@ def _family_task_types(examples: list[Example]) -> list[Example]:
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
+    try:
+        return _run(cfg)
+    except FileNotFoundError as exc:
+        raise StageError(f"{exc} (run the stages that make it first: dvc repro evaluate_operator)") from None
+
+
+def _run(cfg: DictConfig) -> dict[str, Any]:
     reports = Path(cfg.paths.reports)
     splits, planners = list(cfg.eval.operator_splits), list(cfg.eval.operator_planners)
     results: dict[str, Any] = {}

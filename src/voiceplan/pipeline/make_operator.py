@@ -17,10 +17,18 @@ from voiceplan.io import write_json, write_jsonl
 from voiceplan.operator import load_templates, normalised_commands, resay
 from voiceplan.datasets.splits import dataset_path, load_examples
 from voiceplan.pipeline.generate_commands import generate_examples
+from voiceplan.runner.stage import StageError
 from voiceplan.tracking import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
+    try:
+        return _run(cfg)
+    except FileNotFoundError as exc:
+        raise StageError(f"{exc} (run the stages that make it first: dvc repro make_operator)") from None
+
+
+def _run(cfg: DictConfig) -> dict[str, Any]:
     spec = cfg.data.operator
     out_dir = Path(spec.out_dir)
     seed, tries = int(spec.source_seed), int(spec.max_tries)
