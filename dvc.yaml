@@ -135,10 +135,76 @@ stages:
       - src/voiceplan/world
       - data/commands
       - data/alfred
+      - data/operator
     params:
       - eval.splits
+      - eval.operator_splits
     metrics:
       - reports/metrics/ground_truth.json:
+          cache: false
+
+  make_operator:
+    cmd: python stages/make_operator.py --from-params
+    deps:
+      - stages/make_operator.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/make_operator.py
+      - src/voiceplan/pipeline/generate_commands.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/operator
+      - src/voiceplan/commands
+      - src/voiceplan/language
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
+      - data/commands
+      - data/alfred
+    params:
+      - seed
+      - arenas
+      - data.commands.map_omit_share
+      - data.operator
+    outs:
+      - data/operator
+      - reports/datasets/operator.json:
+          cache: false
+
+  evaluate_operator:
+    cmd: python stages/evaluate_operator.py --from-params
+    deps:
+      - stages/evaluate_operator.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate_operator.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/language
+      - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
+      - data/operator
+    params:
+      - eval.operator_splits
+      - eval.operator_planners
+    metrics:
+      - reports/metrics/operator.json:
+          cache: false
+    outs:
+      - reports/tables/operator.md:
           cache: false
 
   inject_noise:
