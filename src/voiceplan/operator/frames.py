@@ -11,6 +11,8 @@ follow-ups). A template is therefore chosen by two things that together fix the 
 Flattening and canonicalising:
   - a slot whose value is "operator" becomes `<slot>_me` ("come back to me"), except where the signature
     already says it (`follow(me)`, a follow-up that brings the object to the operator);
+  - a 2024 `greeting` slot (the text said: "hello" or the introduce-yourself line) is dropped: the signature
+    already names it (`greet` or `tell`, from the `say` step's text), so a core says the greeting in its verb;
   - a 2024 follow-up's keys join the frame (`destination`, `topic`; its `person` and `room` become `person`
     and `person_location`); its action is in the signature;
   - a person (a name, a generic "person", a 2024 descriptor dict or the older families' `person_info`) is one
@@ -104,6 +106,8 @@ def canonical_slots(frame: dict[str, Any], vocab: dict[str, Any]) -> dict[str, A
     for key, value in slots.items():
         if key == "person" and value == OPERATOR:
             continue  # "follow me": the signature's follow(me) says it
+        if key == "greeting":
+            continue  # "greet" or "tell" in the signature says it ("say hi to", "present yourself to")
         if value == OPERATOR:
             flat[f"{key}_me"] = "me"
         elif key in ("person", "person2"):

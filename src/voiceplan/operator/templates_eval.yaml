@@ -3,8 +3,11 @@
 # Format: paraphrase.py's docstring. Cores: key = a regular expression over the plan signature
 # (frames.signature); a core's {slots} must be exactly the example's canonical slots. A core ending in "?"
 # is a question, one starting "i " or "!" a statement (neither gets a wrapper); "!" is not spoken.
-# Verbs here are chosen away from the generators' (language/vocabulary.yaml): grab, hand, carry, set, leave, search,
-# track down, spot, show the way, walk, go after, keep up with, say hi, shut, get ... open, fill.
+# Verbs here were chosen away from the generators' (language/vocabulary.yaml): grab, hand, carry, set, leave, search,
+# track down, spot, show the way, walk, go after, keep up with, say hi, shut, get ... open, fill, present yourself.
+# Since the official phrasings (issue 10), hand, carry, set, leave, spot and go after are also verb synonyms of
+# the official GPSR/EGPSR generators (commands/official.yaml), so generated commands use them too; the cores'
+# sentences, word orders, wrappers and the other verbs stay held out (no rule-grammar form was added for them).
 p:
   wrapper: 0.6        # an imperative core gets a politeness wrapper
   prefix: 0.4         # a question or statement gets an address ("robot, ")
@@ -178,6 +181,16 @@ cores:
     - "let {person} {person_location|in} know {topic}"
     - "go tell {person} {person_location|in} {topic}"
     - "present yourself to {person} {person_location|in}"
+  'find_person tell answer_question':
+    - "present yourself to {person} {person_location|in}, they've got a question for you"
+    - "could you say who you are to {person} {person_location|in} and then answer what they ask?"
+  'find_person tell follow':
+    - "present yourself to {person} {person_location|in} and then go after them"
+    - "tell {person} {person_location|in} a bit about yourself, then go after them {destination|to}"
+  'find_person tell guide':
+    - "present yourself to {person} {person_location|in} and walk them over {destination|to}"
+  'find_person tell tell':
+    - "present yourself to {person} {person_location|in}, and after you've done that let them know {topic}"
   'tell\(me\) find_person':
     - "first tell me {topic}, then search for {person} {person_location|in}"
   'find_person offer':

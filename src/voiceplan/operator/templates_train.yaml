@@ -155,6 +155,15 @@ cores:
   'find_person tell':
     - "say {topic} to {person} {person_location|in}"
     - "seek out {person} {person_location|in} and tell them about yourself"
+  'find_person tell answer_question':
+    - "seek out {person} {person_location|in}, tell them about yourself and reply to their question"
+  'find_person tell follow':
+    - "seek out {person} {person_location|in}, tell them about yourself, then tag along with them"
+    - "tell {person} {person_location|in} about yourself, then tag along with them until {destination}"
+  'find_person tell guide':
+    - "tell {person} {person_location|in} about yourself, then take them along {destination|to}"
+  'find_person tell tell':
+    - "tell {person} {person_location|in} about yourself and after that say {topic} to them"
   'tell\(me\) find_person':
     - "say {topic} to me, and after that seek out {person} {person_location|in}"
   'find_person offer':

@@ -91,8 +91,10 @@ rules:
     - "$serve"
   # everyday forms of issue 10 ("could you grab a cola from the kitchen for me", "I need the sponge, please",
   # "what's the heaviest thing on the shelf?", "who is sitting in the office?", "... and go after him"). Other
-  # synonyms (hand, search for, say hi to, ...) are left out on purpose: the held-out operator templates use
-  # them, and adding them after reading those templates would make the operator measurement no longer blind.
+  # synonyms (search for, say hi to, walk, track down, shut, ...) are left out on purpose: the held-out operator
+  # templates use them, and adding them after reading those templates would make the operator measurement no
+  # longer blind. (hand, set, leave, spot and go after are read since they are official GPSR/EGPSR synonyms in
+  # language/vocabulary.yaml: they come in through $bring, $place, $find and $follow, not from the templates.)
   take_verb:
     - "$take"
     - "$retrieve"
