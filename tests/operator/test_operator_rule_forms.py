@@ -28,7 +28,7 @@ FORMS = {
     "i_mean_restart": lambda c: " ".join(c.split()[:2]) + ", I mean, " + c,
 }
 # the command's first verb said with an everyday synonym (longest first)
-SYNONYMS = [("get to know", "meet"), ("bring me", "hand me"), ("give me", "hand me"), ("look for", "search for"), ("pick up", "grab"),
+SYNONYMS = [("get acquainted with", "meet"), ("get to know", "meet"), ("bring me", "hand me"), ("give me", "hand me"), ("look for", "search for"), ("pick up", "grab"),
             ("say hello to", "say hi to"), ("follow", "go after"), ("locate", "track down"), ("find", "track down"),
             ("grasp", "grab"), ("take", "grab"), ("get", "grab"), ("fetch", "grab"), ("guide", "walk"),
             ("escort", "walk"), ("lead", "walk"), ("accompany", "walk"), ("greet", "say hi to"),
@@ -119,9 +119,13 @@ SYNONYM = ("this verb is not in the grammar: only the issue's own examples (grab
            "so the held-out operator templates' verbs stay unseen by the rule planner")
 FRONTED = "a command may not start with its object ('the cola from the shelf, bring it to me')"
 NOT_YET: dict[tuple[str, str, str], str] = {
+    # Accepted since the official phrasings (issue 10), so no longer listed here: "set ... on the dining table"
+    # (gpsr complex_manipulation) and "hand me ..." (gpsr deliver, gpsr2024 bring_me) are official EGPSR
+    # synonyms ($vbplace: leave, set; $vbdeliver: hand; language/vocabulary.yaml place and bring, bring_me),
+    # not read off the operator templates. gpsr incomplete ("set a drink on the counter") and gpsr2024
+    # greet_person ("introduce yourself to ...") now sample commands whose verb has no synonym here (skipped).
     **{(f, k, "synonym"): SYNONYM for f, k in [
-        ("gpsr", "complex_manipulation"), ("gpsr", "deliver"), ("gpsr", "incomplete"), ("egpsr", "describe_person"),
-        ("egpsr", "doors"), ("egpsr", "greet"), ("gpsr2024", "bring_me"), ("gpsr2024", "greet_person"),
+        ("gpsr", "find_people"), ("egpsr", "describe_person"), ("egpsr", "doors"), ("egpsr", "greet"),
         ("gpsr2024", "guide_person"),
     ]},
     ("gpsr", "deliver", "pronoun"): FRONTED,
@@ -137,10 +141,10 @@ NOT_YET: dict[tuple[str, str, str], str] = {
     ("egpsr", "count_objects"), ("egpsr", "count_people"), ("egpsr", "describe_objects"),
     ("egpsr", "describe_person"), ("egpsr", "doors"), ("egpsr", "follow_guide"), ("egpsr", "greet"),
     ("egpsr", "meet_and_greet"), ("egpsr", "offer_to_all"), ("egpsr", "pour"), ("egpsr", "serve"),
-    ("gpsr", "find_objects"), ("gpsr", "follow"), ("gpsr", "follow_out_and_back"), ("gpsr", "incomplete"),
+    ("gpsr", "find_objects"), ("gpsr", "find_people"), ("gpsr", "follow"), ("gpsr", "follow_out_and_back"), ("gpsr", "incomplete"),
     ("gpsr", "party_host"), ("gpsr2024", "answer_question"), ("gpsr2024", "bring_me"),
     ("gpsr2024", "count_clothing"), ("gpsr2024", "count_objects"), ("gpsr2024", "count_people"),
-    ("gpsr2024", "find_person_then"), ("gpsr2024", "follow_gesture"), ("gpsr2024", "follow_named"),
+    ("gpsr2024", "follow_gesture"), ("gpsr2024", "follow_named"),
     ("gpsr2024", "greet_person"), ("gpsr2024", "guide_person"), ("gpsr2024", "relay_person_info"),
     ("gpsr2024", "tell_object_property"), ("gpsr2024", "tell_person_info"), ("gpsr2024", "tell_topic"),
     ]},
