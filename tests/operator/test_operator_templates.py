@@ -58,3 +58,19 @@ def test_paraphrase_is_deterministic_and_differs_from_the_source():
 def test_normalise_command_drops_case_punctuation_and_fillers():
     assert normalise_command("Could you, uh, grab the Cola?") == "could you grab the cola"
     assert normalise_command("bring me, I mean, bring me the cola") == "bring me bring me the cola"
+
+
+def test_greeting_slot_is_said_by_the_signature():
+    """canonical_slots drops gpsr2024's `greeting` because the signature already tells "hello" (greet) from
+    the introduce-yourself line (tell); if a greeting ever stopped being a `say` of its text, this fails."""
+    from voiceplan.language.vocabulary import vocabulary
+    from voiceplan.operator.frames import canonical_slots, signature
+
+    examples, _ = generate_examples("gpsr2024", load_arena("robocup2024"), 6 * len(task_kinds("gpsr2024")), 5,
+                                    "test_greeting", 0.0)
+    greets = [e for e in examples if e.task_type == "greet_person"]
+    assert {e.frame["slots"]["greeting"] == "hello" for e in greets} == {True, False}
+    for e in greets:
+        said = signature(e.plan.to_dict()["actions"]).split()[1]
+        assert said == ("greet" if e.frame["slots"]["greeting"] == "hello" else "tell"), e.command
+        assert "greeting" not in canonical_slots(e.frame, vocabulary())
