@@ -1,5 +1,8 @@
 # The whole data flow. Each stage is a thin Hydra app (stages/) calling one library function;
 # params come from params.yaml, composed from conf/ (`dvc exp run` or `make params`).
+# Outputs kept in git (cache: false) are also `persist: true`: otherwise DVC deletes them before running
+# the stage, and every run's git revision reads `<rev>-dirty` (git sees them deleted). The stages rewrite
+# them in full, atomically.
 # Plots are declared once here (the files are stage outputs below); `dvc plots show` renders them.
 plots:
   - datasets:
@@ -32,6 +35,7 @@ stages:
       - data/commands
       - reports/datasets/commands.json:
           cache: false
+          persist: true
 
   convert_alfred:
     cmd: python stages/convert_alfred.py --from-params
@@ -47,6 +51,7 @@ stages:
       - data/alfred
       - reports/datasets/alfred.json:
           cache: false
+          persist: true
 
   summarize_datasets:
     cmd: python stages/summarize_datasets.py --from-params
@@ -60,13 +65,17 @@ stages:
     metrics:
       - reports/metrics/datasets.json:
           cache: false
+          persist: true
     outs:
       - reports/plots/datasets.json:
           cache: false
+          persist: true
       - reports/figures/datasets.png:
           cache: false
+          persist: true
       - reports/tables/datasets.md:
           cache: false
+          persist: true
 
   check_ground_truth:
     cmd: python stages/check_ground_truth.py --from-params
@@ -81,6 +90,7 @@ stages:
     metrics:
       - reports/metrics/ground_truth.json:
           cache: false
+          persist: true
 
   inject_noise:
     cmd: python stages/inject_noise.py --from-params
@@ -99,6 +109,7 @@ stages:
     metrics:
       - reports/metrics/noise.json:
           cache: false
+          persist: true
 
   evaluate_baseline:
     cmd: python stages/evaluate_baseline.py --from-params
@@ -120,19 +131,26 @@ stages:
     metrics:
       - reports/metrics/baseline.json:
           cache: false
+          persist: true
       - reports/metrics/baseline_spoken.json:
           cache: false
+          persist: true
       - reports/metrics/baseline_wer.json:
           cache: false
+          persist: true
     outs:
       - reports/tables/baseline_by_task_type.json:
           cache: false
+          persist: true
       - reports/tables/baseline.md:
           cache: false
+          persist: true
       - reports/plots/baseline_wer.json:
           cache: false
+          persist: true
       - reports/figures/baseline_wer.png:
           cache: false
+          persist: true
 
   spoken:
     cmd: python stages/spoken.py --from-params
@@ -154,3 +172,4 @@ stages:
     metrics:
       - reports/metrics/asr.json:
           cache: false
+          persist: true

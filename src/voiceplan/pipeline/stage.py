@@ -27,6 +27,9 @@ class StageError(Exception):
 def run_stage(fn: Callable[[DictConfig], Any]) -> None:
     import hydra
 
+    from voiceplan.tracking.mlflow_run import git_revision
+
+    git_revision()  # before the stage writes anything: the revision of the tree the stage started from
     argv = sys.argv[1:]
     root = project_root()
     if "--from-params" in argv:

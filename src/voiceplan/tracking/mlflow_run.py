@@ -1,10 +1,13 @@
 """One MLflow run per stage execution, in a sqlite store at the repository root.
 
 Runs are grouped in one experiment per stage kind and tagged with the git revision and the DVC
-experiment name, so `make ui` shows which code and which `dvc exp` produced every number.
+experiment name, so `make ui` shows which code and which `dvc exp` produced every number. Evaluation
+points of every planner are the exception: they share the experiment `EVALUATION` (a parent run per
+stage run, a nested run per point), so its runs table compares them side by side.
 """
 from __future__ import annotations
 
+import functools
 import os
 import subprocess
 from collections.abc import Iterator, Mapping
@@ -13,6 +16,9 @@ from pathlib import Path
 from typing import Any
 
 from voiceplan.pipeline.paths import project_root, tracking_root
+
+# The one experiment holding every planner's evaluation points (rule and LLM, each adaptation, WER, split).
+EVALUATION = "evaluation"
 
 
 def tracking_uri(configured: str | None = None) -> str:
@@ -23,7 +29,10 @@ def tracking_uri(configured: str | None = None) -> str:
     return f"sqlite:///{tracking_root() / 'mlflow.db'}"
 
 
+@functools.lru_cache(maxsize=1)
 def git_revision() -> str:
+    """HEAD, `-dirty` when tracked files differ from it. Cached: the stage runner asks once before the
+    stage writes anything, so a stage's own (rewritten) outputs never count as a dirty tree."""
     try:
         rev = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
                              cwd=project_root(), check=True).stdout.strip()
@@ -65,35 +74,77 @@ class RunLog:
         self.artifacts.append(Path(path))
 
 
-@contextmanager
-def tracked_run(stage: str, params: Mapping[str, Any], cfg: Mapping[str, Any] | None = None,
-                run_name: str | None = None) -> Iterator[RunLog]:
-    """Open an MLflow run for `stage`, log `params`, and on exit the collected metrics and artifacts."""
+def experiment_name(kind: str, cfg: Mapping[str, Any] | None = None) -> str:
+    tracking = (cfg or {}).get("tracking", {}) if cfg else {}
+    return f"{tracking.get('experiment_prefix', 'voiceplan')}/{kind}"
+
+
+def use_experiment(name: str, configured_uri: str | None = None) -> str:
+    """Point MLflow at our store and experiment `name` (created with artifacts beside the store, not in
+    the cwd, so a queued experiment's temporary copy keeps none); returns the experiment id."""
     import mlflow
 
-    tracking = (cfg or {}).get("tracking", {}) if cfg else {}
-    mlflow.set_tracking_uri(tracking_uri(tracking.get("uri")))
-    prefix = tracking.get("experiment_prefix", "voiceplan")
-    name = f"{prefix}/{stage}"
+    mlflow.set_tracking_uri(tracking_uri(configured_uri))
     if mlflow.get_experiment_by_name(name) is None:
-        # Artifacts beside the store (not in the cwd), so a queued experiment's copy keeps none.
         mlflow.create_experiment(name, artifact_location=(tracking_root() / "mlartifacts").as_uri())
-    mlflow.set_experiment(name)
+    return mlflow.set_experiment(name).experiment_id
+
+
+def run_tags(stage: str, cfg: Mapping[str, Any] | None = None) -> dict[str, str]:
     tags = {"git_revision": git_revision(), "dvc_experiment": os.environ.get("DVC_EXP_NAME", "workspace"),
             "stage": stage}
     if cfg and "profile" in cfg:
         tags["profile"] = str(cfg["profile"]["name"])
+    return tags
+
+
+def _log_params(params: Mapping[str, Any]) -> None:
+    import mlflow
+
+    items = [(k, str(v)[:6000]) for k, v in flatten(params).items()]
+    for i in range(0, len(items), 100):
+        mlflow.log_params(dict(items[i:i + 100]))
+
+
+def _log_collected(log: RunLog) -> None:
+    import mlflow
+
+    if log.metrics:
+        mlflow.log_metrics(log.metrics)
+    for path in log.artifacts:
+        if path.is_dir():
+            mlflow.log_artifacts(str(path), artifact_path=path.name)
+        elif path.exists():
+            mlflow.log_artifact(str(path))
+
+
+@contextmanager
+def tracked_run(stage: str, params: Mapping[str, Any], cfg: Mapping[str, Any] | None = None,
+                run_name: str | None = None, experiment: str | None = None) -> Iterator[RunLog]:
+    """Open an MLflow run for `stage` (in experiment `experiment`, default the stage's own), log
+    `params`, and on exit the collected metrics and artifacts."""
+    import mlflow
+
+    tracking = (cfg or {}).get("tracking", {}) if cfg else {}
+    use_experiment(experiment_name(experiment or stage, cfg), tracking.get("uri"))
     log = RunLog()
-    with mlflow.start_run(run_name=run_name or stage, tags=tags):
-        flat = {k: str(v)[:6000] for k, v in flatten(params).items()}
-        items = list(flat.items())
-        for i in range(0, len(items), 100):
-            mlflow.log_params(dict(items[i:i + 100]))
+    with mlflow.start_run(run_name=run_name or stage, tags=run_tags(stage, cfg)):
+        _log_params(params)
         yield log
-        if log.metrics:
-            mlflow.log_metrics(log.metrics)
-        for path in log.artifacts:
-            if path.is_dir():
-                mlflow.log_artifacts(str(path), artifact_path=path.name)
-            elif path.exists():
-                mlflow.log_artifact(str(path))
+        _log_collected(log)
+
+
+@contextmanager
+def tracked_point(name: str, params: Mapping[str, Any], tags: Mapping[str, str] | None = None) -> Iterator[RunLog]:
+    """A nested run (one evaluation point) inside the open run; same params/metrics/artifacts logging."""
+    import mlflow
+
+    parent = mlflow.active_run()
+    if parent is None:
+        raise RuntimeError("tracked_point needs an open tracked_run (its parent)")
+    inherited = {k: v for k, v in parent.data.tags.items() if not k.startswith("mlflow.")}
+    log = RunLog()
+    with mlflow.start_run(run_name=name, nested=True, tags={**inherited, **(tags or {})}):
+        _log_params(params)
+        yield log
+        _log_collected(log)
