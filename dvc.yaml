@@ -173,3 +173,32 @@ stages:
       - reports/metrics/asr.json:
           cache: false
           persist: true
+
+  # One evaluation point per matrix item (`evaluate@<planner>-<adaptation>-<split>-<wer>`): `dvc repro`
+  # reruns only the points whose inputs changed. The LLM planner's adaptations join the matrix once its
+  # `train` stage exists.
+  evaluate:
+    matrix:
+      planner: [rule]
+      adaptation: [none]
+      split: ${noise.eval_splits}
+      wer: ${noise.wer_levels}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.wer=${item.wer}
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/planners
+      - src/voiceplan/sim
+      - data/noisy/${item.split}/wer_${item.wer}.jsonl
+    params:
+      - eval.out_dir
+      - eval.plans_dir
+    outs:
+      - data/plans/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
+    metrics:
+      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.json:
+          cache: false
+          persist: true

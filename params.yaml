@@ -901,6 +901,12 @@ eval:
   - alfred_train
   - alfred_valid_seen
   - alfred_valid_unseen
+  planner: rule
+  adaptation: lora_gcd
+  split: gpsr2024_seen
+  wer: 0.0
+  out_dir: reports/metrics/eval
+  plans_dir: data/plans
 seed: 0
 paths:
   data: data

@@ -40,7 +40,11 @@ def run_stage(fn: Callable[[DictConfig], Any]) -> None:
     multirun = "-m" in argv or "--multirun" in argv
     extra = QUIET + ([] if multirun else ["hydra.run.dir=."])
     if multirun:
-        extra.append("hydra.sweep.dir=multirun/${now:%Y-%m-%d_%H-%M-%S}")
+        # an absolute sweep dir: submitit's job folders and logs live there, whatever cwd a job gets
+        if not any(a.startswith("hydra.sweep.dir=") for a in argv):
+            extra.append(f"hydra.sweep.dir={root}/multirun/${{now:%Y-%m-%d_%H-%M-%S}}")
+        # one MLflow parent run per sweep, whatever the launcher (basic, joblib, submitit)
+        extra.append("+hydra.callbacks.sweep_run._target_=voiceplan.tracking.sweep.SweepRun")
     sys.argv = [sys.argv[0], *argv, *extra]
 
     def _main(cfg: DictConfig) -> Any:

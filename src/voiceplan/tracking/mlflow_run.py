@@ -19,6 +19,10 @@ from voiceplan.pipeline.paths import project_root, tracking_root
 
 # The one experiment holding every planner's evaluation points (rule and LLM, each adaptation, WER, split).
 EVALUATION = "evaluation"
+# The stages whose runs are evaluation points (the rest keep one experiment per stage).
+EVALUATION_STAGES = ("evaluate",)
+# Set while a Hydra multirun is open: the run id of the sweep's parent run.
+SWEEP_ENV = "VOICEPLAN_SWEEP_RUN_ID"
 
 
 def tracking_uri(configured: str | None = None) -> str:
@@ -27,6 +31,13 @@ def tracking_uri(configured: str | None = None) -> str:
     if os.environ.get("MLFLOW_TRACKING_URI"):
         return os.environ["MLFLOW_TRACKING_URI"]
     return f"sqlite:///{tracking_root() / 'mlflow.db'}"
+
+
+def artifact_root(uri: str) -> Path:
+    """`mlartifacts/` beside a sqlite store's file (a temp store keeps its artifacts), else at the root."""
+    if uri.startswith("sqlite:///"):
+        return Path(uri[len("sqlite:///"):]).resolve().parent / "mlartifacts"
+    return tracking_root() / "mlartifacts"
 
 
 @functools.lru_cache(maxsize=1)
@@ -84,15 +95,20 @@ def use_experiment(name: str, configured_uri: str | None = None) -> str:
     the cwd, so a queued experiment's temporary copy keeps none); returns the experiment id."""
     import mlflow
 
-    mlflow.set_tracking_uri(tracking_uri(configured_uri))
+    uri = tracking_uri(configured_uri)
+    mlflow.set_tracking_uri(uri)
     if mlflow.get_experiment_by_name(name) is None:
-        mlflow.create_experiment(name, artifact_location=(tracking_root() / "mlartifacts").as_uri())
+        mlflow.create_experiment(name, artifact_location=artifact_root(uri).as_uri())
     return mlflow.set_experiment(name).experiment_id
 
 
+def provenance() -> dict[str, str]:
+    """Which code and which `dvc exp` made a run (tags of every run, params of evaluation points)."""
+    return {"git_revision": git_revision(), "dvc_experiment": os.environ.get("DVC_EXP_NAME", "workspace")}
+
+
 def run_tags(stage: str, cfg: Mapping[str, Any] | None = None) -> dict[str, str]:
-    tags = {"git_revision": git_revision(), "dvc_experiment": os.environ.get("DVC_EXP_NAME", "workspace"),
-            "stage": stage}
+    tags = {**provenance(), "stage": stage}
     if cfg and "profile" in cfg:
         tags["profile"] = str(cfg["profile"]["name"])
     return tags
@@ -120,15 +136,19 @@ def _log_collected(log: RunLog) -> None:
 
 @contextmanager
 def tracked_run(stage: str, params: Mapping[str, Any], cfg: Mapping[str, Any] | None = None,
-                run_name: str | None = None, experiment: str | None = None) -> Iterator[RunLog]:
+                run_name: str | None = None, experiment: str | None = None,
+                parent_run_id: str | None = None) -> Iterator[RunLog]:
     """Open an MLflow run for `stage` (in experiment `experiment`, default the stage's own), log
-    `params`, and on exit the collected metrics and artifacts."""
+    `params`, and on exit the collected metrics and artifacts. Inside a Hydra multirun the run is
+    nested under the sweep's parent run (SWEEP_ENV, set by voiceplan.tracking.sweep.SweepRun)."""
     import mlflow
 
     tracking = (cfg or {}).get("tracking", {}) if cfg else {}
     use_experiment(experiment_name(experiment or stage, cfg), tracking.get("uri"))
+    parent = parent_run_id or os.environ.get(SWEEP_ENV) or None
     log = RunLog()
-    with mlflow.start_run(run_name=run_name or stage, tags=run_tags(stage, cfg)):
+    with mlflow.start_run(run_name=run_name or stage, tags=run_tags(stage, cfg), parent_run_id=parent,
+                          nested=parent is not None):
         _log_params(params)
         yield log
         _log_collected(log)

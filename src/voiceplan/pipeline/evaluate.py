@@ -1,0 +1,93 @@
+"""Stage `evaluate`: one evaluation point (planner, adaptation, WER level, split) planned and scored.
+
+dvc.yaml runs it as a `matrix` over WER levels and splits (so `dvc repro` reruns only the points whose
+inputs changed); Hydra multirun and queued `dvc exp` grids sweep the same knobs. Each point writes one
+metrics file and one plan file, and is a run of the MLflow experiment `voiceplan/evaluation`, nested under
+its sweep's parent run (the Hydra multirun's, else one per git revision and DVC experiment).
+"""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+from voiceplan.evaluation import evaluate_planner
+from voiceplan.io import write_json, write_jsonl
+from voiceplan.pipeline.datasets import dataset_path, load_examples, noisy_path, split_arena
+from voiceplan.pipeline.paths import project_root
+from voiceplan.pipeline.stage import StageError
+from voiceplan.planners import Planner, get_planner
+from voiceplan.tracking import EVALUATION, tracked_run
+from voiceplan.tracking.mlflow_run import provenance
+from voiceplan.tracking.sweep import dvc_sweep_parent
+
+REPORTED = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
+
+
+def point_name(planner: str, adaptation: str, split: str, wer: float | None) -> str:
+    """`<planner>-<adaptation>/<split>-wer_<level>` (or `-clean`): the point's files and run name."""
+    level = "clean" if wer is None else f"wer_{float(wer):.1f}"
+    return f"{planner}-{adaptation}/{split}-{level}"
+
+
+def adaptation_config(cfg: DictConfig) -> DictConfig:
+    """The adaptation named by `eval.adaptation`: the composed group when it matches, else its conf file
+    (so a dvc.yaml matrix, which can only override values in params.yaml, can choose it by name)."""
+    name = str(cfg.eval.adaptation)
+    if "adaptation" in cfg and cfg.adaptation.name == name:
+        return cfg.adaptation
+    path = project_root() / "conf" / "adaptation" / f"{name}.yaml"
+    if not path.exists():
+        raise StageError(f"unknown adaptation {name!r}: no {path.relative_to(project_root())}")
+    return OmegaConf.load(path)
+
+
+def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig) -> Planner:
+    """The rule parser has no adaptation; the LLM planner loads the model (and the adapter the `train`
+    stage made for a LoRA adaptation) and decodes with or without the grammar."""
+    arena = split_arena(cfg, split)
+    if cfg.eval.planner == "rule":
+        return get_planner("rule", arena)
+    try:
+        from voiceplan.llm.models import ModelUnavailable, load_model
+    except ImportError as exc:
+        raise StageError(f"planner {cfg.eval.planner!r} needs voiceplan.llm, which is not installed: {exc}") from exc
+    adapter = Path("models") / f"{cfg.model.name}-{adaptation.name}" if adaptation.get("lora") else None
+    try:
+        loaded = load_model(cfg.model, adapter=adapter)
+    except ModelUnavailable as exc:
+        raise StageError(str(exc)) from exc
+    prompt = OmegaConf.to_container(cfg.prompt, resolve=True) if "prompt" in cfg else {}
+    return get_planner(str(cfg.eval.planner), arena, loaded=loaded, gcd=bool(adaptation.get("gcd")),
+                       prompt_cfg=prompt)
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    planner_name, split = str(cfg.eval.planner), str(cfg.eval.split)
+    wer = None if cfg.eval.wer is None else float(cfg.eval.wer)
+    adaptation = adaptation_config(cfg) if planner_name != "rule" else OmegaConf.create({"name": "none"})
+    path = dataset_path(cfg, split) if wer is None else noisy_path(cfg, split, wer)
+    if not Path(path).exists():
+        raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / inject_noise make it)")
+    examples = load_examples(path)
+    name = point_name(planner_name, str(adaptation.name), split, wer)
+    point = {"model": "none" if planner_name == "rule" else str(cfg.model.name), "planner": planner_name,
+             "adaptation": str(adaptation.name), "wer": "clean" if wer is None else wer, "split": split,
+             "sample_size": len(examples)}
+    planner = build_planner(cfg, split, adaptation)
+    with tracked_run("evaluate", {**point, **provenance()}, cfg, run_name=name, experiment=EVALUATION,
+                     parent_run_id=dvc_sweep_parent("evaluate", cfg)) as run_log:
+        records, metrics = evaluate_planner(planner, examples, desc=f"{planner_name} {name}")
+        overall = metrics["overall"]
+        result = {**point, **{k: overall[k] for k in REPORTED if k in overall},
+                  "by_task_type": metrics.get("by_task_type", {})}
+        metrics_file = Path(cfg.eval.out_dir) / f"{name}.json"
+        plans_file = Path(cfg.eval.plans_dir) / f"{name}.jsonl"
+        write_json(metrics_file, result)
+        write_jsonl(plans_file, records)
+        run_log.metrics_from({k: v for k, v in result.items() if k in REPORTED})
+        run_log.metrics_from(result["by_task_type"], "by_task_type.")
+        run_log.artifact(metrics_file)
+        run_log.artifact(plans_file)
+    return result

@@ -1,0 +1,6 @@
+"""DVC stage (matrix) / Hydra app: one evaluation point, e.g. `python stages/evaluate.py -m eval.wer=0.0,0.1,0.3`."""
+from voiceplan.pipeline import evaluate
+from voiceplan.pipeline.stage import run_stage
+
+if __name__ == "__main__":
+    run_stage(evaluate.run)
