@@ -17,13 +17,14 @@ export PYTHONUNBUFFERED := 1
 # stages run `python`: the project venv's
 export PATH := $(CURDIR)/$(BIN):$(PATH)
 
-.PHONY: setup repro test bench ui params system-deps clean-venv help
+.PHONY: setup repro test bench ui screenshot params system-deps clean-venv help
 
 help:
 	@echo "make repro   set up, then run the whole DVC pipeline (profile from params.yaml: quick)"
 	@echo "make test    set up, then the test suite (includes a smoke-profile dvc repro)"
 	@echo "make bench   speed/memory benchmarks -> reports/bench/"
-	@echo "make ui      MLflow UI on http://127.0.0.1:5000"
+	@echo "make ui      MLflow UI on http://127.0.0.1:5000 (prints the evaluation runs table's URL)"
+	@echo "make screenshot  regenerate reports/figures/mlflow_ui.png (headless chromium)"
 	@echo "make params  recompose params.yaml from conf/ (after editing conf/)"
 
 setup: $(STAMP)
@@ -40,28 +41,37 @@ $(STAMP): pyproject.toml requirements.lock
 	$(MAKE) --no-print-directory system-deps
 	touch $@
 
-# espeak-ng synthesizes the spoken commands; installed where missing and the machine allows.
+# espeak-ng synthesizes the spoken commands; chromium renders the MLflow UI for its test and screenshot.
+# Each is installed where missing and the machine allows.
 system-deps:
-	@if command -v espeak-ng >/dev/null; then :; \
+	@for pkg in espeak-ng chromium; do \
+	if command -v $$pkg >/dev/null; then :; \
 	elif [ "$$(id -u)" = 0 ] && command -v apt-get >/dev/null; then \
-		(apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq espeak-ng >/dev/null) \
-		|| echo "warning: could not install espeak-ng; speech stages and tests will be skipped"; \
-	else echo "warning: espeak-ng not found; install it (e.g. sudo apt-get install espeak-ng) for speech"; fi
+		(apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $$pkg >/dev/null) \
+		|| echo "warning: could not install $$pkg; the tests needing it will be skipped"; \
+	else echo "warning: $$pkg not found; install it (e.g. sudo apt-get install $$pkg); tests needing it are skipped"; fi; \
+	done
 
 params: setup
 	$(BIN)/python -m voiceplan.pipeline.params
 
+# backfill: the stages DVC skipped (outputs committed and up to date) get their MLflow run from those files
 repro: setup
 	$(BIN)/dvc repro
+	$(BIN)/python -m voiceplan.tracking.backfill
 
-test: setup
+# system-deps again: a venv made before a system package joined the list still gets it
+test: setup system-deps
 	$(BIN)/python -m pytest -q -n 2 --dist loadgroup
 
 bench: setup
 	$(BIN)/python -m voiceplan.bench
 
 ui: setup
-	$(BIN)/mlflow ui --backend-store-uri $(MLFLOW_TRACKING_URI) --host 127.0.0.1 --port 5000 --workers 1
+	$(BIN)/python -m voiceplan.tracking.ui --host 127.0.0.1 --port 5000
+
+screenshot: setup
+	$(BIN)/python -m voiceplan.tracking.screenshot reports/figures/mlflow_ui.png
 
 clean-venv:
 	rm -rf $(VENV)

@@ -19,7 +19,7 @@ from voiceplan.pipeline.paths import project_root
 from voiceplan.pipeline.stage import StageError
 from voiceplan.planners import Planner, get_planner
 from voiceplan.tracking import EVALUATION, tracked_run
-from voiceplan.tracking.mlflow_run import provenance
+from voiceplan.tracking.mlflow_run import POINT_PARAMS, provenance
 from voiceplan.tracking.sweep import dvc_sweep_parent
 
 REPORTED = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
@@ -72,9 +72,9 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / inject_noise make it)")
     examples = load_examples(path)
     name = point_name(planner_name, str(adaptation.name), split, wer)
-    point = {"model": "none" if planner_name == "rule" else str(cfg.model.name), "planner": planner_name,
-             "adaptation": str(adaptation.name), "wer": "clean" if wer is None else wer, "split": split,
-             "sample_size": len(examples)}
+    values = ("none" if planner_name == "rule" else str(cfg.model.name), planner_name, str(adaptation.name),
+              "clean" if wer is None else wer, split, len(examples))
+    point = dict(zip(POINT_PARAMS, values))
     planner = build_planner(cfg, split, adaptation)
     with tracked_run("evaluate", {**point, **provenance()}, cfg, run_name=name, experiment=EVALUATION,
                      parent_run_id=dvc_sweep_parent("evaluate", cfg)) as run_log:

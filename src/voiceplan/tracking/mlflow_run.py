@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import functools
 import os
+import re
 import subprocess
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
@@ -19,6 +20,8 @@ from voiceplan.pipeline.paths import project_root, tracking_root
 
 # The one experiment holding every planner's evaluation points (rule and LLM, each adaptation, WER, split).
 EVALUATION = "evaluation"
+# What identifies an evaluation point (its params; also fields of its metrics file).
+POINT_PARAMS = ("model", "planner", "adaptation", "wer", "split", "sample_size")
 # The stages whose runs are evaluation points (the rest keep one experiment per stage).
 EVALUATION_STAGES = ("evaluate",)
 # Set while a Hydra multirun is open: the run id of the sweep's parent run.
@@ -74,7 +77,8 @@ class RunLog:
         self.artifacts: list[Path] = []
 
     def metric(self, name: str, value: float) -> None:
-        self.metrics[name] = float(value)
+        # MLflow names allow alphanumerics and _-. :/ only (report keys may be free text)
+        self.metrics[re.sub(r"[^\w\-. :/]", "_", name)] = float(value)
 
     def metrics_from(self, data: Mapping[str, Any], prefix: str = "") -> None:
         for key, value in flatten(data, prefix).items():
@@ -109,6 +113,8 @@ def provenance() -> dict[str, str]:
 
 def run_tags(stage: str, cfg: Mapping[str, Any] | None = None) -> dict[str, str]:
     tags = {**provenance(), "stage": stage}
+    if os.environ.get("DVC_STAGE"):  # set by DVC for every stage command: which (matrix) stage logged this
+        tags["dvc_stage"] = os.environ["DVC_STAGE"]
     if cfg and "profile" in cfg:
         tags["profile"] = str(cfg["profile"]["name"])
     return tags

@@ -30,7 +30,7 @@ def dvc_sweep_parent(stage: str, cfg: Mapping[str, Any] | None = None) -> str:
         return os.environ[SWEEP_ENV]
     tracking = (cfg or {}).get("tracking", {}) if cfg else {}
     exp_id = use_experiment(experiment_name(stage_experiment(stage), cfg), tracking.get("uri"))
-    tags = {**run_tags(stage, cfg), "sweep": "dvc"}
+    tags = {k: v for k, v in run_tags(stage, cfg).items() if k != "dvc_stage"} | {"sweep": "dvc"}
     client = MlflowClient()
     query = " and ".join(f"tags.{k} = '{v}'" for k, v in tags.items() if k != "profile")
     found = client.search_runs([exp_id], query, max_results=1, order_by=["attributes.start_time DESC"])

@@ -1,0 +1,86 @@
+"""Log the committed metrics of stages DVC skipped, so `make ui` shows every stage's results.
+
+On a fresh clone `dvc repro` runs only the stages whose outputs are missing; the others are up to date
+(their metrics files are committed) and never open an MLflow run. `make repro` ends with
+`python -m voiceplan.tracking.backfill`: for every stage of dvc.yaml (matrix items included) whose metrics
+files (or JSON reports kept in git) exist and which has no run for this git revision in the store (runs carry the `dvc_stage` tag DVC's
+DVC_STAGE gives them), it logs one run from those files, tagged `backfilled=true`. Running it twice logs
+nothing new.
+"""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+from typing import Any
+
+from voiceplan.pipeline.paths import project_root
+from voiceplan.tracking.mlflow_run import (EVALUATION_STAGES, POINT_PARAMS, RunLog, _log_collected, _log_params,
+                                           experiment_name, git_revision, provenance, use_experiment)
+
+
+def stage_metrics(root: Path) -> dict[str, list[Path]]:
+    """DVC stage name (`evaluate@...` for matrix items) -> its metrics files as dvc.yaml declares them (and
+    the JSON reports it keeps in git, such as reports/datasets/*.json of the data stages)."""
+    from dvc.repo import Repo
+
+    def reported(out: Any) -> bool:
+        return bool(out.metric) or (not out.use_cache and str(out.fs_path).endswith(".json")
+                                    and not out.plot and "/plots/" not in str(out.fs_path))
+
+    with Repo(str(root)) as repo:
+        found = {stage.addressing: [Path(out.fs_path) for out in stage.outs if reported(out)]
+                 for stage in repo.index.stages}
+    return {name: files for name, files in found.items() if files}
+
+
+def already_logged(client: Any, experiment_id: str, dvc_stage: str, revision: str) -> bool:
+    query = (f"tags.dvc_stage = '{dvc_stage}' and tags.git_revision = '{revision}'"
+             " and attributes.status = 'FINISHED'")
+    return bool(client.search_runs([experiment_id], query, max_results=1))
+
+
+def backfill(root: Path | None = None, uri: str | None = None) -> list[str]:
+    """Log a run for each stage with committed metrics and no run at this revision; returns their names."""
+    import mlflow
+    from mlflow.tracking import MlflowClient
+
+    from voiceplan.tracking.sweep import dvc_sweep_parent
+
+    root = root or project_root()
+    revision = git_revision()
+    logged = []
+    for dvc_stage, files in stage_metrics(root).items():
+        present = [f for f in files if f.exists()]
+        if not present:
+            continue
+        stage = dvc_stage.split("@")[0]
+        experiment = "evaluation" if stage in EVALUATION_STAGES else stage
+        exp_id = use_experiment(experiment_name(experiment), uri)
+        if already_logged(MlflowClient(), exp_id, dvc_stage, revision):
+            continue
+        log, params = RunLog(), {}
+        for path in present:
+            data = json.loads(path.read_text(encoding="utf-8"))
+            if stage in EVALUATION_STAGES:
+                params.update({k: data[k] for k in POINT_PARAMS if k in data})
+                data = {k: v for k, v in data.items() if k not in POINT_PARAMS}
+            log.metrics_from(data, "" if len(present) == 1 else f"{path.stem}.")
+            log.artifact(path)
+        parent = dvc_sweep_parent(stage) if stage in EVALUATION_STAGES else None
+        tags = {**provenance(), "stage": stage, "dvc_stage": dvc_stage, "backfilled": "true"}
+        with mlflow.start_run(run_name=dvc_stage, tags=tags, parent_run_id=parent, nested=parent is not None):
+            _log_params({**params, **provenance()} if params else {})
+            _log_collected(log)
+        logged.append(dvc_stage)
+    return logged
+
+
+def main() -> None:
+    names = backfill()
+    print(f"backfilled {len(names)} stage run(s) from committed metrics"
+          + (f": {', '.join(names)}" if names else " (every stage already logged for this revision)"))
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,115 @@
+"""Tracking: clean checkouts are not tagged dirty, and `make repro`'s backfill logs the stages DVC skipped."""
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+import yaml
+
+SRC = str(Path(__file__).resolve().parents[1] / "src")
+
+# A stage that records the revision the tracking code sees while it runs, and rewrites its git-tracked output.
+PROBE = ("from voiceplan.tracking.mlflow_run import git_revision; import json, pathlib; "
+         "rev = git_revision(); pathlib.Path('out.json').write_text(json.dumps({'rev': rev}))")
+
+
+def _git(repo: Path, *args: str) -> str:
+    env = {**os.environ, "GIT_AUTHOR_NAME": "t", "GIT_AUTHOR_EMAIL": "t@t", "GIT_COMMITTER_NAME": "t",
+           "GIT_COMMITTER_EMAIL": "t@t"}
+    return subprocess.run(["git", *args], cwd=repo, env=env, check=True, capture_output=True, text=True).stdout
+
+
+def _dvc_repo(repo: Path, stages: dict, files: dict[str, str]) -> None:
+    repo.mkdir()
+    _git(repo, "init", "-q")
+    subprocess.run([sys.executable, "-m", "dvc", "init", "-q"], cwd=repo, check=True)
+    (repo / "conf").mkdir()
+    (repo / "dvc.yaml").write_text(yaml.safe_dump({"stages": stages}))
+    for name, text in files.items():
+        (repo / name).parent.mkdir(parents=True, exist_ok=True)
+        (repo / name).write_text(text)
+    _git(repo, "add", "-A")
+    _git(repo, "commit", "-qm", "init")
+
+
+@pytest.mark.parametrize("persist", [True, False])
+def test_a_clean_checkouts_stage_runs_are_not_dirty(tmp_path, persist):
+    """DVC deletes a stage's outputs before running it; a git-tracked one (cache: false) then reads as
+    deleted, so the run looked dirty. `persist: true` (what dvc.yaml uses) keeps it."""
+    repo = tmp_path / "repo"
+    out = {"out.json": {"cache": False, "persist": persist}}
+    _dvc_repo(repo, {"probe": {"cmd": f'{sys.executable} -c "{PROBE}"', "outs": [out]}},
+              {"out.json": '{"rev": "committed"}'})
+    env = {**os.environ, "PYTHONPATH": SRC}
+    subprocess.run([sys.executable, "-m", "dvc", "repro", "-f", "probe"], cwd=repo, env=env, check=True,
+                   capture_output=True)
+    rev = json.loads((repo / "out.json").read_text())["rev"]
+    head = _git(repo, "rev-parse", "HEAD").strip()
+    assert rev == (head if persist else f"{head}-dirty")
+
+
+def test_every_git_tracked_output_is_persistent(root):
+    """The fix above, kept: every `cache: false` output of dvc.yaml is also `persist: true`."""
+    stages = yaml.safe_load((root / "dvc.yaml").read_text())["stages"]
+    loose = [f"{name}: {path}" for name, stage in stages.items()
+             for entry in stage.get("outs", []) + stage.get("metrics", []) if isinstance(entry, dict)
+             for path, opts in entry.items() if opts.get("cache") is False and not opts.get("persist")]
+    assert loose == []
+
+
+def _runs(uri: str) -> list:
+    import mlflow
+
+    mlflow.set_tracking_uri(uri)
+    return mlflow.search_runs(search_all_experiments=True, output_format="list")
+
+
+def test_backfill_logs_committed_metrics_of_skipped_stages_once(tmp_path, monkeypatch):
+    from voiceplan.tracking import backfill as bf
+    from voiceplan.tracking.mlflow_run import git_revision
+
+    repo = tmp_path / "repo"
+    point = {"model": "none", "planner": "rule", "adaptation": "none", "wer": 0.1, "split": "s1",
+             "sample_size": 20, "sr": 0.75, "by_task_type": {"bring me": {"sr": 0.5}}}
+    stages = {
+        "summary": {"cmd": "true", "metrics": [{"m/summary.json": {"cache": False}}]},
+        "evaluate": {"matrix": {"wer": ["0.1", "0.3"]}, "cmd": "true",
+                     "metrics": [{"m/eval/wer_${item.wer}.json": {"cache": False}}]},
+    }
+    _dvc_repo(repo, stages, {"m/summary.json": json.dumps({"a": {"sr": 1.0}, "n": 3}),
+                             "m/eval/wer_0.1.json": json.dumps(point)})  # wer_0.3 not produced yet
+    monkeypatch.chdir(repo)
+    monkeypatch.delenv("DVC_STAGE", raising=False)
+    git_revision.cache_clear()
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    monkeypatch.setenv("MLFLOW_TRACKING_URI", uri)
+    try:
+        assert sorted(bf.backfill(repo, uri)) == ["evaluate@0.1", "summary"]
+        runs = {r.info.run_name: r for r in _runs(uri)}
+        head = _git(repo, "rev-parse", "HEAD").strip()
+        summary, evaluated = runs["summary"], runs["evaluate@0.1"]
+        assert summary.data.tags["backfilled"] == "true" and summary.data.tags["git_revision"] == head
+        assert summary.data.metrics == {"a.sr": 1.0, "n": 3.0}
+        assert evaluated.data.params["planner"] == "rule" and evaluated.data.params["wer"] == "0.1"
+        assert evaluated.data.metrics["sr"] == 0.75 and evaluated.data.metrics["by_task_type.bring me.sr"] == 0.5
+        parent = runs[next(n for n in runs if n.startswith("evaluate sweep"))]
+        assert evaluated.data.tags["mlflow.parentRunId"] == parent.info.run_id
+        assert bf.backfill(repo, uri) == []          # nothing twice for one revision
+        (repo / "m/eval/wer_0.3.json").write_text(json.dumps({**point, "wer": 0.3}))
+        assert bf.backfill(repo, uri) == ["evaluate@0.3"]  # a new point: only it
+    finally:
+        git_revision.cache_clear()
+
+
+def test_ui_prints_the_evaluation_runs_table(tmp_path, monkeypatch):
+    from voiceplan.tracking import ui
+
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    monkeypatch.setenv("MLFLOW_TRACKING_URI", uri)
+    urls = ui.experiment_urls(uri)
+    import mlflow
+
+    exp = mlflow.get_experiment_by_name("voiceplan/evaluation")
+    assert list(urls.values())[0] == f"http://127.0.0.1:5000/#/experiments/{exp.experiment_id}/runs"
