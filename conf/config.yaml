@@ -13,6 +13,9 @@ defaults:
   # last, so a profile may also set other groups' knobs: smoke (tests) | quick (CPU default, `make repro`)
   # | paper (Table I sizes, full budget)
   - profile: quick
+  # Hydra's launcher runs the points of a multirun (-m): basic (one after another, here) by default;
+  # hydra/launcher=joblib (parallel on this machine), submitit_local, submitit_slurm or slurm_example (a cluster)
+  - override hydra/launcher: basic
 
 seed: 0
 

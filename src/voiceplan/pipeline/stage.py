@@ -9,6 +9,7 @@ from __future__ import annotations
 import logging
 import sys
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig
@@ -38,7 +39,8 @@ def run_stage(fn: Callable[[DictConfig], Any]) -> None:
     else:
         config_path, config_name = str(root / "conf"), "config"
     multirun = "-m" in argv or "--multirun" in argv
-    extra = QUIET + ([] if multirun else ["hydra.run.dir=."])
+    # the job is named after the stage script (not this module, where hydra.main is called)
+    extra = [*QUIET, f"hydra.job.name={Path(sys.argv[0]).stem}"] + ([] if multirun else ["hydra.run.dir=."])
     if multirun:
         # an absolute sweep dir: submitit's job folders and logs live there, whatever cwd a job gets
         if not any(a.startswith("hydra.sweep.dir=") for a in argv):
