@@ -16,6 +16,25 @@ plots:
         reports/plots/baseline_wer.json: [sr, ec, empty, sr_or_empty]
   - reports/figures/datasets.png
   - reports/figures/baseline_wer.png
+  # the paper's result figures (stage report): the same data as its PNGs
+  - fig3_generalization:
+      template: bar_horizontal
+      x: sr
+      y:
+        reports/plots/fig3_generalization.json: label
+  - fig4_wer:
+      template: scatter
+      x: wer
+      y:
+        reports/plots/fig4_wer.json: [sr, ec, empty, sr_or_empty]
+  - fig5_ablation:
+      template: bar_horizontal
+      x: sr
+      y:
+        reports/plots/fig5_ablation.json: adaptation
+  - reports/figures/fig3_generalization.png
+  - reports/figures/fig4_wer.png
+  - reports/figures/fig5_ablation.png
 
 stages:
   generate_commands:
@@ -200,5 +219,49 @@ stages:
       - data/plans/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
     metrics:
       - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.json:
+          cache: false
+          persist: true
+
+  # The paper's Fig. 3-5 and reports/results.md from the metrics files above (the paper's own numbers:
+  # src/voiceplan/reporting/paper_results.yaml). When the LLM's plan_eval stage lands, add its
+  # reports/metrics/llm.json to deps (a missing dependency stops `dvc repro`).
+  report:
+    cmd: python stages/report.py --from-params
+    deps:
+      - stages/report.py
+      - src/voiceplan/pipeline/report.py
+      - src/voiceplan/reporting
+      - reports/metrics/baseline.json
+      - reports/metrics/baseline_wer.json
+      - reports/metrics/baseline_spoken.json
+      - reports/metrics/asr.json
+      - reports/metrics/eval
+    params:
+      - report
+      - model.name
+      - adaptation.name
+      - profile.name
+      - noise.eval_splits
+      - eval.out_dir
+    outs:
+      - reports/figures/fig3_generalization.png:
+          cache: false
+          persist: true
+      - reports/figures/fig4_wer.png:
+          cache: false
+          persist: true
+      - reports/figures/fig5_ablation.png:
+          cache: false
+          persist: true
+      - reports/plots/fig3_generalization.json:
+          cache: false
+          persist: true
+      - reports/plots/fig4_wer.json:
+          cache: false
+          persist: true
+      - reports/plots/fig5_ablation.json:
+          cache: false
+          persist: true
+      - reports/results.md:
           cache: false
           persist: true

@@ -907,6 +907,19 @@ eval:
   wer: 0.0
   out_dir: reports/metrics/eval
   plans_dir: data/plans
+report:
+  generalization:
+  - - gpsr2024_seen
+    - gpsr2024_unseen
+  - - alfred_valid_seen
+    - alfred_valid_unseen
+  adaptations:
+  - none
+  - gcd
+  - lora
+  - lora_gcd
+  - fewshot
+  - fewshot_gcd
 seed: 0
 paths:
   data: data

@@ -9,6 +9,7 @@ defaults:
   - adaptation: lora_gcd
   - train: default
   - eval: default
+  - report: default
   - _self_
   # last, so a profile may also set other groups' knobs: smoke (tests) | quick (CPU default, `make repro`)
   # | paper (Table I sizes, full budget)

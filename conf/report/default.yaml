@@ -1,0 +1,5 @@
+# Stage `report`: the paper's Fig. 3-5 and reports/results.md.
+generalization:            # Fig. 3: [seen, unseen] pairs
+  - [gpsr2024_seen, gpsr2024_unseen]
+  - [alfred_valid_seen, alfred_valid_unseen]
+adaptations: [none, gcd, lora, lora_gcd, fewshot, fewshot_gcd]   # Fig. 5 rows, those with results

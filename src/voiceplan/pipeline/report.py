@@ -1,0 +1,50 @@
+"""Stage `report`: the paper's Fig. 3-5 from our metrics files, their `dvc plots` data, and
+reports/results.md (ours beside the paper's). Nothing is typed here: numbers come from the files."""
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig
+
+from voiceplan.io import write_json
+from voiceplan.reporting.measured import Measured
+from voiceplan.reporting.paper import comparisons, load_paper
+from voiceplan.reporting.paper_figures import ablation, generalization, wer_sweep
+from voiceplan.reporting.results import write_results
+from voiceplan.tracking import tracked_run
+
+
+def build(cfg: DictConfig) -> dict[str, Any]:
+    """Figures, plot data and results.md under cfg.paths.reports; returns the comparisons."""
+    reports = Path(cfg.paths.reports)
+    spec = cfg.report
+    measured = Measured.load(reports / "metrics", cfg.eval.out_dir)
+    model, profile = str(cfg.model.name), str(cfg.profile.name)
+    figures_dir, plots_dir = reports / "figures", reports / "plots"
+    drawn = {
+        "fig3": generalization(measured, [list(g) for g in spec.generalization], figures_dir / "fig3_generalization.png",
+                               model, profile),
+        "fig4": wer_sweep(measured, list(cfg.noise.eval_splits), figures_dir / "fig4_wer.png",
+                          str(cfg.adaptation.name), model, profile),
+        "fig5": ablation(measured, list(spec.adaptations), list(cfg.noise.eval_splits),
+                         figures_dir / "fig5_ablation.png", model, profile),
+    }
+    names = {"fig3": "fig3_generalization", "fig4": "fig4_wer", "fig5": "fig5_ablation"}
+    for key, (_, rows) in drawn.items():
+        write_json(plots_dir / f"{names[key]}.json", rows)
+    paper = load_paper()
+    compared = comparisons(measured, paper)
+    results = write_results(reports / "results.md", compared, measured, {k: rows for k, (_, rows) in drawn.items()},
+                            model=model, profile=profile, paper_model=paper["model"],
+                            figure_paths={k: png for k, (png, _) in drawn.items()})
+    return {"comparisons": compared, "figures": [png for png, _ in drawn.values()], "results": results}
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    with tracked_run("report", {"model": cfg.model.name, "profile": cfg.profile.name}, cfg) as run_log:
+        built = build(cfg)
+        run_log.metrics_from({c.name: c.ours for c in built["comparisons"] if c.ours is not None}, "ours.")
+        for path in [*built["figures"], built["results"]]:
+            run_log.artifact(path)
+    return {c.name: c.ours for c in built["comparisons"]}

@@ -1,0 +1,73 @@
+"""The paper's reported numbers (paper_results.yaml, typed once with citations) and ours beside them."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from voiceplan.reporting.measured import Measured
+
+PAPER_RESULTS = Path(__file__).with_name("paper_results.yaml")
+
+
+def load_paper(path: str | Path = PAPER_RESULTS) -> dict[str, Any]:
+    return yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+
+
+@dataclass
+class Comparison:
+    name: str
+    label: str
+    paper: float
+    approx: bool
+    cite: str
+    ours: float | None          # None: the metrics files it needs are not produced yet
+    n: list[int]                # sample sizes behind ours (one per split)
+    missing: str | None = None  # what is missing when ours is None
+    unit: str = "%"             # "%" (a rate) or "points" (a difference of rates)
+
+
+def _split_values(spec: dict[str, Any], measured: Measured) -> tuple[list[float], list[int], str | None]:
+    metric, source = spec["metric"], spec["source"]
+    values, sizes = [], []
+    for split in spec["splits"]:
+        if source in ("llm", "rule"):
+            found = [measured.clean(source, split)]
+            need = "reports/metrics/llm.json (stage plan_eval)" if source == "llm" else "reports/metrics/baseline.json"
+        elif spec.get("reduce") == "min":
+            levels = measured.levels(spec["planner"], spec["adaptation"], split)
+            found = [measured.point(spec["planner"], spec["adaptation"], split, w) for w in levels] or [None]
+            need = f"reports/metrics/eval/{spec['planner']}-{spec['adaptation']}/ (stage evaluate)"
+        else:
+            found = [measured.point(spec["planner"], spec["adaptation"], split, spec.get("wer"))]
+            need = f"reports/metrics/eval/{spec['planner']}-{spec['adaptation']}/{split}-wer_{spec.get('wer')} (stage evaluate)"
+        if any(metrics is None or metric not in metrics for metrics in found):
+            return [], [], need
+        values += [float(metrics[metric]) for metrics in found]
+        sizes.append(int(found[0].get("n", found[0].get("sample_size", 0))))  # one per split
+    return values, sizes, None
+
+
+def compare(claim_name: str, claim: dict[str, Any], measured: Measured) -> Comparison:
+    spec = claim["ours"]
+    values, sizes, missing = _split_values(spec, measured)
+    ours: float | None = None
+    if not missing:
+        reduce = spec.get("reduce", "mean")
+        if reduce == "mean":
+            ours = sum(values) / len(values)
+        elif reduce == "drop":
+            ours = values[0] - values[1]
+        elif reduce == "min":
+            ours = min(values)
+        else:
+            raise ValueError(f"paper_results.yaml: claim {claim_name}: unknown reduce {reduce!r}")
+    return Comparison(claim_name, claim["label"], float(claim["value"]), bool(claim.get("approx")), claim["cite"],
+                      ours, sizes, missing, claim.get("unit", "%"))
+
+
+def comparisons(measured: Measured, paper: dict[str, Any] | None = None) -> list[Comparison]:
+    paper = paper or load_paper()
+    return [compare(name, claim, measured) for name, claim in paper["claims"].items()]

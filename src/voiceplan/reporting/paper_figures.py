@@ -1,0 +1,130 @@
+"""The paper's three result figures drawn from our metrics files: Fig. 3 (seen vs unseen), Fig. 4 (metrics
+against WER), Fig. 5 (adaptation ablation). Each function returns the PNG and the rows it drew (the same
+data goes to reports/plots/ for `dvc plots`). Sample sizes and the model are written on every figure; a
+planner with no results yet is left out and the figure says so.
+"""
+from __future__ import annotations
+
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from voiceplan.reporting.figures import save_png
+from voiceplan.reporting.measured import Measured
+
+METRIC_LABELS = {"sr": "SR", "gc": "GC", "ec": "EC", "empty": "empty plans", "sr_or_empty": "SR or empty",
+                 "invalid": "invalid (unparseable)"}
+PLANNER_LABELS = {"llm": "LLM planner", "rule": "rule-based baseline"}
+NOT_YET = "LLM results not yet produced (stages plan_eval / evaluate with eval.planner=llm)"
+
+
+def _pyplot():
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    return plt
+
+
+def _footer(fig: Any, text: str) -> None:
+    fig.text(0.5, 0.01, text, ha="center", va="bottom", fontsize=7.5, style="italic")
+
+
+def generalization(measured: Measured, groups: Sequence[Sequence[str]], path: str | Path, model: str,
+                   profile: str) -> tuple[Path, list[dict[str, Any]]]:
+    """Fig. 3: SR, GC and EC on seen vs unseen splits, LLM (trained, GCD) beside the rule-based baseline."""
+    plt = _pyplot()
+    planners = [p for p in ("llm", "rule") if any(measured.clean(p, s) for g in groups for s in g)]
+    splits = [s for g in groups for s in g if any(measured.clean(p, s) for p in planners)]
+    rows = [{"planner": p, "split": s, "label": f"{p} {s}", **{m: float(measured.clean(p, s)[m]) for m in ("sr", "gc", "ec")},
+             "n": int(measured.clean(p, s)["n"])} for p in planners for s in splits if measured.clean(p, s)]
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2), sharey=True)
+    width = 0.8 / max(1, len(planners))
+    for ax, metric in zip(axes, ("sr", "gc", "ec")):
+        for i, planner in enumerate(planners):
+            mine = {r["split"]: r for r in rows if r["planner"] == planner}
+            xs = [j + (i - (len(planners) - 1) / 2) * width for j in range(len(splits))]
+            bars = ax.bar(xs, [mine[s][metric] if s in mine else 0.0 for s in splits], width,
+                          label=PLANNER_LABELS[planner])
+            ax.bar_label(bars, fmt="%.2f", fontsize=7, padding=1)
+        ax.set_xticks(range(len(splits)))
+        sizes = {s: "/".join(str(r["n"]) for r in rows if r["split"] == s) for s in splits}
+        ax.set_xticklabels([f"{s}\n(n={sizes[s]})" for s in splits], fontsize=7.5, rotation=15)
+        ax.set_title(METRIC_LABELS[metric])
+        ax.set_ylim(0, 1.1)
+        ax.grid(axis="y", alpha=0.3)
+    axes[0].set_ylabel("rate")
+    axes[-1].legend(fontsize=8, loc="upper right")
+    fig.suptitle(f"Seen vs unseen environments (Fig. 3) - model {model}, profile {profile}")
+    _footer(fig, "n = examples per split (LLM/rule). " + ("" if "llm" in planners else NOT_YET))
+    return save_png(fig, path), rows
+
+
+def wer_sweep(measured: Measured, splits: Sequence[str], path: str | Path, adaptation: str, model: str,
+              profile: str, metrics: Sequence[str] = ("sr", "ec", "empty", "sr_or_empty")) -> tuple[Path, list[dict[str, Any]]]:
+    """Fig. 4: metrics against simulated WER per split (LLM solid, rule dashed), plus the spoken sample."""
+    plt = _pyplot()
+    series = [("llm", adaptation), ("rule", "none")]
+    rows = []
+    for planner, adapt in series:
+        for split in splits:
+            for wer in measured.levels(planner, adapt, split):
+                point = measured.point(planner, adapt, split, wer)
+                rows.append({"planner": planner, "adaptation": adapt, "split": split, "wer": wer,
+                             "n": int(point["n"]), **{m: float(point[m]) for m in metrics}})
+    fig, axes = plt.subplots(1, len(splits), figsize=(5.5 * len(splits), 4), squeeze=False, sharey=True)
+    colors = dict(zip(metrics, ("C0", "C1", "C2", "C3")))
+    for ax, split in zip(axes[0], splits):
+        for planner, _ in series:
+            mine = [r for r in rows if r["planner"] == planner and r["split"] == split]
+            for metric in metrics:
+                if mine:
+                    ax.plot([r["wer"] for r in mine], [r[metric] for r in mine], color=colors[metric],
+                            linestyle="-" if planner == "llm" else "--", marker="o", markersize=3,
+                            label=f"{METRIC_LABELS[metric]} ({planner})")
+        spoken, asr = measured.rule_spoken.get(split), measured.asr.get(split)
+        if spoken and asr:
+            ax.plot([asr["wer_first"]], [spoken["sr"]], marker="*", markersize=12, color="k", linestyle="none",
+                    label=f"SR, spoken sample (rule, n={spoken['n']})")
+        sizes = sorted({r["n"] for r in rows if r["split"] == split})
+        ax.set_title(f"{split} (n={'/'.join(map(str, sizes))} per level)", fontsize=9)
+        ax.set_xlabel("word error rate")
+        ax.set_ylim(-0.02, 1.05)
+        ax.grid(alpha=0.3)
+    axes[0][0].set_ylabel("rate")
+    axes[0][-1].legend(fontsize=7, loc="center left", bbox_to_anchor=(1.02, 0.5))
+    fig.suptitle(f"Metrics under simulated ASR errors (Fig. 4) - LLM {model} ({adaptation}), profile {profile}")
+    has_llm = any(r["planner"] == "llm" for r in rows)
+    _footer(fig, "solid: LLM planner, dashed: rule-based baseline. " + ("" if has_llm else NOT_YET))
+    return save_png(fig, path), rows
+
+
+def ablation(measured: Measured, adaptations: Sequence[str], splits: Sequence[str], path: str | Path, model: str,
+             profile: str, metrics: Sequence[str] = ("sr", "ec", "invalid")) -> tuple[Path, list[dict[str, Any]]]:
+    """Fig. 5: SR, EC and invalid-plan rate per adaptation on the clean (WER 0) eval splits, averaged over
+    splits; the rule-based baseline is the reference bar."""
+    plt = _pyplot()
+    rows = []
+    for planner, adapt in [("llm", a) for a in adaptations] + [("rule", "none")]:
+        points = [measured.point(planner, adapt, s, 0.0) for s in splits]
+        if points and all(points):
+            rows.append({"planner": planner, "adaptation": adapt if planner == "llm" else "rule-based",
+                         "n": sum(int(p["n"]) for p in points),
+                         **{m: sum(float(p[m]) for p in points) / len(points) for m in metrics}})
+    fig, ax = plt.subplots(figsize=(max(6, 1.4 * len(rows) + 3), 4))
+    width = 0.8 / len(metrics)
+    for i, metric in enumerate(metrics):
+        xs = [j + (i - (len(metrics) - 1) / 2) * width for j in range(len(rows))]
+        bars = ax.bar(xs, [r[metric] for r in rows], width, label=METRIC_LABELS[metric])
+        ax.bar_label(bars, fmt="%.2f", fontsize=7, padding=1)
+    ax.set_xticks(range(len(rows)))
+    ax.set_xticklabels([f"{r['adaptation']}\n(n={r['n']})" for r in rows], fontsize=8)
+    ax.set_ylim(0, 1.1)
+    ax.set_ylabel("rate")
+    ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8)
+    ax.set_title(f"Adaptation ablation (Fig. 5) - model {model}, profile {profile}\n"
+                 f"clean commands of {', '.join(splits)}", fontsize=10)
+    _footer(fig, "" if any(r["planner"] == "llm" for r in rows) else NOT_YET)
+    return save_png(fig, path), rows

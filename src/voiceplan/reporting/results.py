@@ -1,0 +1,87 @@
+"""reports/results.md: our numbers beside the paper's, with model, profile, sample sizes, date and machine."""
+from __future__ import annotations
+
+import os
+import platform
+from collections.abc import Mapping, Sequence
+from datetime import datetime, timezone
+from pathlib import Path
+from typing import Any
+
+from voiceplan.io import write_text
+from voiceplan.reporting.measured import Measured
+from voiceplan.reporting.paper import Comparison
+from voiceplan.reporting.tables import markdown_table
+
+
+def machine() -> str:
+    """Where the numbers were measured: OS, CPU architecture and count (and the GPU when nvidia-smi says)."""
+    import shutil
+    import subprocess
+
+    gpu = ""
+    if shutil.which("nvidia-smi"):
+        out = subprocess.run(["nvidia-smi", "--query-gpu=name", "--format=csv,noheader"], capture_output=True,
+                             text=True)
+        gpu = f", GPU {out.stdout.strip().splitlines()[0]}" if out.returncode == 0 and out.stdout.strip() else ""
+    return f"{platform.system()} {platform.machine()}, {os.cpu_count()} CPUs{gpu}"
+
+
+def _pct(value: float | None, unit: str = "%") -> str:
+    if value is None:
+        return "-"
+    return f"{100 * value:.1f} %" if unit == "%" else f"{100 * value:.1f} points"
+
+
+def _sources(files: Sequence[str]) -> str:
+    """The files read, relative to the cwd, the eval points collapsed to their folders."""
+    shown: dict[str, int] = {}
+    for name in files:
+        path = Path(name)
+        rel = path.relative_to(Path.cwd()) if path.is_absolute() and path.is_relative_to(Path.cwd()) else path
+        key = f"{rel.parent.as_posix()}/*.json" if rel.parent.parent.name == "eval" else rel.as_posix()
+        shown[key] = shown.get(key, 0) + 1
+    return ", ".join(f"`{k}`" + (f" ({n} points)" if n > 1 else "") for k, n in shown.items())
+
+
+def _comparison_table(rows: Sequence[Comparison]) -> str:
+    lines = ["| result | paper | ours | n (per split) | paper's statement |", "|---|---|---|---|---|"]
+    for c in rows:
+        paper = ("≈ " if c.approx else "") + _pct(c.paper, c.unit)
+        ours = _pct(c.ours, c.unit) if c.ours is not None else f"not yet produced (needs {c.missing})"
+        lines.append(f"| {c.label} | {paper} | {ours} | {' / '.join(map(str, c.n)) or '-'} | {c.cite} |")
+    return "\n".join(lines) + "\n"
+
+
+def write_results(path: str | Path, comparisons: Sequence[Comparison], measured: Measured,
+                  figures: Mapping[str, Sequence[Mapping[str, Any]]], *, model: str, profile: str,
+                  paper_model: str, figure_paths: Mapping[str, Path]) -> Path:
+    """Every number here comes from `measured` (files the pipeline wrote) or the paper's data file."""
+    now = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    sizes = {split: int(m["n"]) for split, m in {**measured.rule, **measured.llm}.items() if "n" in m}
+    parts = [
+        "# Results: ours beside the paper's\n",
+        f"- Model: ours `{model}` (LLM rows), the paper's {paper_model}; profile `{profile}`.",
+        f"- Measured {now} on {machine()}.",
+        "- Sample sizes (clean splits): " + ", ".join(f"{s} {n}" for s, n in sizes.items()) + ".",
+        "- Sources: " + _sources(measured.files) + "; the paper's numbers:"
+        " `src/voiceplan/reporting/paper_results.yaml` (cited there).",
+    ]
+    if not measured.has_llm:
+        parts.append("- **The LLM rows are not yet produced**: `reports/metrics/llm.json` (stage `plan_eval`) and "
+                     "`reports/metrics/eval/llm-*` (stage `evaluate` with `eval.planner=llm`) do not exist yet; the "
+                     "figures show the rule-based baseline only.")
+    parts += ["\n## The paper's stated results\n", _comparison_table(comparisons)]
+    columns = {"fig3": ["n", "sr", "gc", "ec"], "fig4": ["n", "sr", "ec", "empty", "sr_or_empty"],
+               "fig5": ["n", "sr", "ec", "invalid"]}
+    titles = {"fig3": "Fig. 3: seen vs unseen", "fig4": "Fig. 4: under simulated ASR errors",
+              "fig5": "Fig. 5: adaptation ablation"}
+    keys = {"fig3": lambda r: f"{r['planner']} {r['split']}",
+            "fig4": lambda r: f"{r['planner']} {r['split']} WER {r['wer']:.1f}",
+            "fig5": lambda r: f"{r['planner']} {r['adaptation']}"}
+    for name, rows in figures.items():
+        parts.append(f"\n## {titles[name]} (`{figure_paths[name].name}`)\n")
+        parts.append(markdown_table({keys[name](r): r for r in rows}, columns[name], first="point")
+                     if rows else "No results yet.\n")
+    write_text(path, "\n".join(parts) + "\n")
+    return Path(path)

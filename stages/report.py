@@ -1,0 +1,6 @@
+"""DVC stage: the paper's result figures and reports/results.md from the metrics files."""
+from voiceplan.pipeline import report
+from voiceplan.pipeline.stage import run_stage
+
+if __name__ == "__main__":
+    run_stage(report.run)
