@@ -2,7 +2,9 @@
 
 `python stages/X.py --from-params` (what dvc.yaml runs) reads params.yaml, which DVC composed from conf/;
 `python stages/X.py profile=smoke` composes conf/ directly, and `-m` sweeps (Hydra multirun). Either way
-no Hydra output folder is written into the work tree for single runs.
+no Hydra output folder is written into the work tree for single runs. A multirun's points go through the
+configured Hydra launcher (`hydra/launcher=basic|joblib|submitit_local|submitit_slurm|slurm_example`), under
+an absolute sweep dir (submitit keeps its job folders there), and one MLflow parent run per sweep.
 """
 from __future__ import annotations
 
