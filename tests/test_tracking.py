@@ -50,6 +50,26 @@ def test_a_clean_checkouts_stage_runs_are_not_dirty(tmp_path, persist):
     assert rev == (head if persist else f"{head}-dirty")
 
 
+def test_later_stages_of_a_repro_are_not_dirty_from_dvc_lock(tmp_path):
+    """`dvc repro` rewrites dvc.lock after each stage it reruns; the next stage must still read clean."""
+    repo = tmp_path / "repo"
+    stages = {"one": {"cmd": f"{sys.executable} -c \"import shutil; shutil.copy('dep.txt', 'a.txt')\"",
+                      "deps": ["dep.txt"], "outs": ["a.txt"]},
+              "two": {"cmd": f'{sys.executable} -c "{PROBE}"', "deps": ["a.txt"],
+                      "outs": [{"out.json": {"cache": False, "persist": True}}]}}
+    _dvc_repo(repo, stages, {"dep.txt": "1", "out.json": "{}"})
+    env = {**os.environ, "PYTHONPATH": SRC}
+    repro = [sys.executable, "-m", "dvc", "repro"]
+    subprocess.run(repro, cwd=repo, env=env, check=True, capture_output=True)
+    _git(repo, "add", "-A")
+    _git(repo, "commit", "-qm", "lock")
+    (repo / "dep.txt").write_text("2")
+    _git(repo, "commit", "-qam", "new input")  # clean tree, stale lock: both stages rerun
+    subprocess.run(repro, cwd=repo, env=env, check=True, capture_output=True)
+    assert json.loads((repo / "out.json").read_text())["rev"] == _git(repo, "rev-parse", "HEAD").strip()
+    assert "dvc.lock" in _git(repo, "status", "--porcelain")  # it was rewritten
+
+
 def test_every_git_tracked_output_is_persistent(root):
     """The fix above, kept: every `cache: false` output of dvc.yaml is also `persist: true`."""
     stages = yaml.safe_load((root / "dvc.yaml").read_text())["stages"]

@@ -46,12 +46,14 @@ def artifact_root(uri: str) -> Path:
 @functools.lru_cache(maxsize=1)
 def git_revision() -> str:
     """HEAD, `-dirty` when tracked files differ from it. Cached: the stage runner asks once before the
-    stage writes anything, so a stage's own (rewritten) outputs never count as a dirty tree."""
+    stage writes anything, so a stage's own (rewritten) outputs never count as a dirty tree. dvc.lock does
+    not count either: `dvc repro` rewrites it after each stage it reruns, so every later stage of the same
+    repro would read dirty; it records the pipeline's results, and the inputs it hashes are tracked files."""
     try:
         rev = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
                              cwd=project_root(), check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                               text=True, cwd=project_root()).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
+                                ":(exclude)dvc.lock"], capture_output=True, text=True, cwd=project_root()).stdout.strip()
         return rev + ("-dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
