@@ -57,7 +57,8 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
                   figures: Mapping[str, Sequence[Mapping[str, Any]]], *, model: str, profile: str,
                   paper_model: str, figure_paths: Mapping[str, Path]) -> Path:
     """Every number here comes from `measured` (files the pipeline wrote) or the paper's data file."""
-    now = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+    # the day only: a rerun on the same machine and day writes the same bytes (DVC sees no change)
+    now = datetime.now(timezone.utc).strftime("%Y-%m-%d")
     sizes = {split: int(m["n"]) for split, m in {**measured.rule, **measured.llm}.items() if "n" in m}
     parts = [
         "# Results: ours beside the paper's\n",
