@@ -42,9 +42,17 @@ def build(cfg: DictConfig) -> dict[str, Any]:
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
+    from mlflow.tracking import MlflowClient
+
+    from voiceplan.tracking.sweep import dvc_sweep_parent
+
     with tracked_run("report", {"model": cfg.model.name, "profile": cfg.profile.name}, cfg) as run_log:
         built = build(cfg)
         run_log.metrics_from({c.name: c.ours for c in built["comparisons"] if c.ours is not None}, "ours.")
         for path in [*built["figures"], built["results"]]:
             run_log.artifact(path)
+    # the figures also go to this revision's evaluation sweep, beside the points they draw
+    parent = dvc_sweep_parent("evaluate", cfg)
+    for path in built["figures"]:
+        MlflowClient().log_artifact(parent, str(path), artifact_path="figures")
     return {c.name: c.ours for c in built["comparisons"]}
