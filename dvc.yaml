@@ -1,8 +1,5 @@
 # The whole data flow. Each stage is a thin Hydra app (stages/) calling one library function;
 # params come from params.yaml, composed from conf/ (`dvc exp run` or `make params`).
-# Outputs kept in git (cache: false) are also `persist: true`: otherwise DVC deletes them before running
-# the stage, and every run's git revision reads `<rev>-dirty` (git sees them deleted). The stages rewrite
-# them in full, atomically.
 # Plots are declared once here (the files are stage outputs below); `dvc plots show` renders them.
 plots:
   - datasets:
@@ -54,7 +51,6 @@ stages:
       - data/commands
       - reports/datasets/commands.json:
           cache: false
-          persist: true
 
   convert_alfred:
     cmd: python stages/convert_alfred.py --from-params
@@ -70,7 +66,6 @@ stages:
       - data/alfred
       - reports/datasets/alfred.json:
           cache: false
-          persist: true
 
   summarize_datasets:
     cmd: python stages/summarize_datasets.py --from-params
@@ -84,17 +79,13 @@ stages:
     metrics:
       - reports/metrics/datasets.json:
           cache: false
-          persist: true
     outs:
       - reports/plots/datasets.json:
           cache: false
-          persist: true
       - reports/figures/datasets.png:
           cache: false
-          persist: true
       - reports/tables/datasets.md:
           cache: false
-          persist: true
 
   check_ground_truth:
     cmd: python stages/check_ground_truth.py --from-params
@@ -109,7 +100,6 @@ stages:
     metrics:
       - reports/metrics/ground_truth.json:
           cache: false
-          persist: true
 
   inject_noise:
     cmd: python stages/inject_noise.py --from-params
@@ -128,7 +118,6 @@ stages:
     metrics:
       - reports/metrics/noise.json:
           cache: false
-          persist: true
 
   evaluate_baseline:
     cmd: python stages/evaluate_baseline.py --from-params
@@ -150,26 +139,19 @@ stages:
     metrics:
       - reports/metrics/baseline.json:
           cache: false
-          persist: true
       - reports/metrics/baseline_spoken.json:
           cache: false
-          persist: true
       - reports/metrics/baseline_wer.json:
           cache: false
-          persist: true
     outs:
       - reports/tables/baseline_by_task_type.json:
           cache: false
-          persist: true
       - reports/tables/baseline.md:
           cache: false
-          persist: true
       - reports/plots/baseline_wer.json:
           cache: false
-          persist: true
       - reports/figures/baseline_wer.png:
           cache: false
-          persist: true
 
   spoken:
     cmd: python stages/spoken.py --from-params
@@ -191,7 +173,6 @@ stages:
     metrics:
       - reports/metrics/asr.json:
           cache: false
-          persist: true
 
   # One evaluation point per matrix item (`evaluate@<planner>-<adaptation>-<split>-<wer>`): `dvc repro`
   # reruns only the points whose inputs changed. The LLM planner's adaptations join the matrix once its
@@ -220,7 +201,6 @@ stages:
     metrics:
       - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.json:
           cache: false
-          persist: true
 
   # The paper's Fig. 3-5 and reports/results.md from the metrics files above (the paper's own numbers:
   # src/voiceplan/reporting/paper_results.yaml). When the LLM's plan_eval stage lands, add its
@@ -246,22 +226,15 @@ stages:
     outs:
       - reports/figures/fig3_generalization.png:
           cache: false
-          persist: true
       - reports/figures/fig4_wer.png:
           cache: false
-          persist: true
       - reports/figures/fig5_ablation.png:
           cache: false
-          persist: true
       - reports/plots/fig3_generalization.json:
           cache: false
-          persist: true
       - reports/plots/fig4_wer.json:
           cache: false
-          persist: true
       - reports/plots/fig5_ablation.json:
           cache: false
-          persist: true
       - reports/results.md:
           cache: false
-          persist: true

@@ -34,20 +34,22 @@ def _dvc_repo(repo: Path, stages: dict, files: dict[str, str]) -> None:
     _git(repo, "commit", "-qm", "init")
 
 
-@pytest.mark.parametrize("persist", [True, False])
-def test_a_clean_checkouts_stage_runs_are_not_dirty(tmp_path, persist):
+@pytest.mark.parametrize("edit_code", [False, True])
+def test_a_clean_checkouts_stage_runs_are_not_dirty(tmp_path, edit_code):
     """DVC deletes a stage's outputs before running it; a git-tracked one (cache: false) then reads as
-    deleted, so the run looked dirty. `persist: true` (what dvc.yaml uses) keeps it."""
+    deleted, which made every run look dirty. The pipeline's outputs no longer count; code changes do."""
     repo = tmp_path / "repo"
-    out = {"out.json": {"cache": False, "persist": persist}}
-    _dvc_repo(repo, {"probe": {"cmd": f'{sys.executable} -c "{PROBE}"', "outs": [out]}},
-              {"out.json": '{"rev": "committed"}'})
+    _dvc_repo(repo, {"probe": {"cmd": f'{sys.executable} -c "{PROBE}"', "deps": ["code.py"],
+                               "outs": [{"out.json": {"cache": False}}]}},
+              {"out.json": '{"rev": "committed"}', "code.py": "x = 1\n"})
+    if edit_code:
+        (repo / "code.py").write_text("x = 2\n")
     env = {**os.environ, "PYTHONPATH": SRC}
     subprocess.run([sys.executable, "-m", "dvc", "repro", "-f", "probe"], cwd=repo, env=env, check=True,
                    capture_output=True)
     rev = json.loads((repo / "out.json").read_text())["rev"]
     head = _git(repo, "rev-parse", "HEAD").strip()
-    assert rev == (head if persist else f"{head}-dirty")
+    assert rev == (f"{head}-dirty" if edit_code else head)
 
 
 def test_later_stages_of_a_repro_are_not_dirty_from_dvc_lock(tmp_path):
@@ -56,7 +58,7 @@ def test_later_stages_of_a_repro_are_not_dirty_from_dvc_lock(tmp_path):
     stages = {"one": {"cmd": f"{sys.executable} -c \"import shutil; shutil.copy('dep.txt', 'a.txt')\"",
                       "deps": ["dep.txt"], "outs": ["a.txt"]},
               "two": {"cmd": f'{sys.executable} -c "{PROBE}"', "deps": ["a.txt"],
-                      "outs": [{"out.json": {"cache": False, "persist": True}}]}}
+                      "outs": [{"out.json": {"cache": False}}]}}
     _dvc_repo(repo, stages, {"dep.txt": "1", "out.json": "{}"})
     env = {**os.environ, "PYTHONPATH": SRC}
     repro = [sys.executable, "-m", "dvc", "repro"]
@@ -68,15 +70,6 @@ def test_later_stages_of_a_repro_are_not_dirty_from_dvc_lock(tmp_path):
     subprocess.run(repro, cwd=repo, env=env, check=True, capture_output=True)
     assert json.loads((repo / "out.json").read_text())["rev"] == _git(repo, "rev-parse", "HEAD").strip()
     assert "dvc.lock" in _git(repo, "status", "--porcelain")  # it was rewritten
-
-
-def test_every_git_tracked_output_is_persistent(root):
-    """The fix above, kept: every `cache: false` output of dvc.yaml is also `persist: true`."""
-    stages = yaml.safe_load((root / "dvc.yaml").read_text())["stages"]
-    loose = [f"{name}: {path}" for name, stage in stages.items()
-             for entry in stage.get("outs", []) + stage.get("metrics", []) if isinstance(entry, dict)
-             for path, opts in entry.items() if opts.get("cache") is False and not opts.get("persist")]
-    assert loose == []
 
 
 def _runs(uri: str) -> list:

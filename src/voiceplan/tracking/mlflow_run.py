@@ -43,17 +43,36 @@ def artifact_root(uri: str) -> Path:
     return tracking_root() / "mlartifacts"
 
 
+def dvc_owned(root: Path) -> list[str]:
+    """Git pathspecs excluding what DVC writes: dvc.lock and every stage output of dvc.yaml (matrix
+    templates such as `${item.wer}` become globs)."""
+    import yaml
+
+    specs = [":(exclude)dvc.lock"]
+    path = root / "dvc.yaml"
+    stages = (yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("stages", {}) if path.exists() else {}
+    for stage in stages.values():
+        for key in ("outs", "metrics", "plots"):
+            for entry in stage.get(key) or []:
+                out = re.sub(r"\$\{[^}]*\}", "*", str(next(iter(entry)) if isinstance(entry, dict) else entry))
+                specs += [f":(exclude,glob){out}", f":(exclude,glob){out}/**"]
+    return specs
+
+
 @functools.lru_cache(maxsize=1)
 def git_revision() -> str:
-    """HEAD, `-dirty` when tracked files differ from it. Cached: the stage runner asks once before the
-    stage writes anything, so a stage's own (rewritten) outputs never count as a dirty tree. dvc.lock does
-    not count either: `dvc repro` rewrites it after each stage it reruns, so every later stage of the same
-    repro would read dirty; it records the pipeline's results, and the inputs it hashes are tracked files."""
+    """HEAD, `-dirty` when tracked files other than the pipeline's own outputs differ from it.
+
+    DVC deletes a stage's outputs before running it and rewrites dvc.lock after every stage it reruns; the
+    git-tracked ones (metrics, figures, cache: false) then read as deleted or modified, so every run of a
+    clean checkout's `dvc repro` was tagged `<rev>-dirty`. They are results, not inputs: the revision says
+    which code and config ran, so only those count. Cached: asked once per stage process, at its start."""
+    root = project_root()
     try:
-        rev = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                             cwd=project_root(), check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".",
-                                ":(exclude)dvc.lock"], capture_output=True, text=True, cwd=project_root()).stdout.strip()
+        rev = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=root,
+                             check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", *dvc_owned(root)],
+                               capture_output=True, text=True, cwd=root).stdout.strip()
         return rev + ("-dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
