@@ -53,7 +53,7 @@ system-deps:
 	done
 
 params: setup
-	$(BIN)/python -m voiceplan.pipeline.params
+	$(BIN)/python -m voiceplan.runner.params
 
 # backfill: the stages DVC skipped (outputs committed and up to date) get their MLflow run from those files
 repro: setup

@@ -12,11 +12,11 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from voiceplan.evaluation import evaluate_planner
+from voiceplan.evaluation import EvalPoint, evaluate_planner
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.pipeline.datasets import dataset_path, load_examples, noisy_path, split_arena
-from voiceplan.pipeline.paths import project_root
-from voiceplan.pipeline.stage import StageError
+from voiceplan.datasets.splits import load_examples, split_arena
+from voiceplan.paths import project_root
+from voiceplan.runner.stage import StageError
 from voiceplan.planners import Planner, get_planner
 from voiceplan.tracking import EVALUATION, tracked_run
 from voiceplan.tracking.mlflow_run import POINT_PARAMS, provenance
@@ -67,7 +67,10 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     planner_name, split = str(cfg.eval.planner), str(cfg.eval.split)
     wer = None if cfg.eval.wer is None else float(cfg.eval.wer)
     adaptation = adaptation_config(cfg) if planner_name != "rule" else OmegaConf.create({"name": "none"})
-    path = dataset_path(cfg, split) if wer is None else noisy_path(cfg, split, wer)
+    try:
+        path = EvalPoint(split, wer).path(cfg)
+    except ValueError as exc:  # a WER outside [0, 1], an unknown split
+        raise StageError(str(exc)) from None
     if not Path(path).exists():
         raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / inject_noise make it)")
     examples = load_examples(path)

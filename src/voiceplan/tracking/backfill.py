@@ -14,7 +14,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from voiceplan.pipeline.paths import project_root
+from voiceplan.paths import project_root
 from voiceplan.tracking.mlflow_run import (EVALUATION_STAGES, POINT_PARAMS, RunLog, _log_collected, _log_params,
                                            experiment_name, git_revision, provenance, use_experiment)
 

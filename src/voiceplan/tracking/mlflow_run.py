@@ -4,19 +4,27 @@ Runs are grouped in one experiment per stage kind and tagged with the git revisi
 experiment name, so `make ui` shows which code and which `dvc exp` produced every number. Evaluation
 points of every planner are the exception: they share the experiment `EVALUATION` (a parent run per
 stage run, a nested run per point), so its runs table compares them side by side.
+
+Kills: a run must not stay RUNNING forever when its stage is killed. While a run is open, SIGTERM and
+SIGINT raise `Killed`, which ends the run as KILLED (and lets `finally` blocks, e.g. temp-file cleanup,
+run) before the process exits with 128 + signal. SIGKILL runs nothing, so every run is tagged with its
+host and pid, and the next `tracked_run` marks RUNNING runs of this host whose process is gone KILLED.
 """
 from __future__ import annotations
 
 import functools
 import os
 import re
+import signal
+import socket
 import subprocess
+import threading
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from voiceplan.pipeline.paths import project_root, tracking_root
+from voiceplan.paths import project_root, tracking_root
 
 # The one experiment holding every planner's evaluation points (rule and LLM, each adaptation, WER, split).
 EVALUATION = "evaluation"
@@ -66,7 +74,7 @@ def git_revision() -> str:
     DVC deletes a stage's outputs before running it and rewrites dvc.lock after every stage it reruns; the
     git-tracked ones (metrics, figures, cache: false) then read as deleted or modified, so every run of a
     clean checkout's `dvc repro` was tagged `<rev>-dirty`. They are results, not inputs: the revision says
-    which code and config ran, so only those count. Cached: asked once per stage process, at its start."""
+    which code and config ran, so only those count. Cached: asked once per process."""
     root = project_root()
     try:
         rev = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=root,
@@ -161,6 +169,65 @@ def _log_collected(log: RunLog) -> None:
             mlflow.log_artifact(str(path))
 
 
+class Killed(BaseException):
+    """SIGTERM/SIGINT arrived while a tracked run was open (a BaseException, like KeyboardInterrupt)."""
+
+    def __init__(self, signum: int) -> None:
+        super().__init__(f"killed by signal {signal.Signals(signum).name}")
+        self.signum = signum
+
+
+@contextmanager
+def signals_raise_killed() -> Iterator[None]:
+    """Within the block, SIGTERM and SIGINT raise `Killed` (only possible in the main thread)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: Any) -> None:
+        raise Killed(signum)
+
+    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGTERM, signal.SIGINT)}
+    try:
+        yield
+    finally:
+        for sig, old in previous.items():
+            signal.signal(sig, old)
+
+
+def _pid_alive(pid: int) -> bool:
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True
+    return True
+
+
+def mark_orphaned_runs(prefix: str = "voiceplan") -> list[str]:
+    """Mark KILLED the RUNNING runs (experiments `<prefix>/...`) of this host whose process is gone.
+
+    Returns their run ids. Runs without the host/pid tags (older ones, other tools) are left alone.
+    """
+    from mlflow import MlflowClient
+
+    client = MlflowClient()
+    host = socket.gethostname()
+    experiments = [e.experiment_id for e in client.search_experiments(filter_string=f"name LIKE '{prefix}/%'")]
+    if not experiments:
+        return []
+    marked = []
+    for run in client.search_runs(experiments, filter_string="attributes.status = 'RUNNING'", max_results=5000):
+        tags = run.data.tags
+        pid = tags.get("voiceplan.pid", "")
+        if tags.get("voiceplan.host") == host and pid.isdigit() and int(pid) != os.getpid() \
+                and not _pid_alive(int(pid)):
+            client.set_terminated(run.info.run_id, status="KILLED")
+            marked.append(run.info.run_id)
+    return marked
+
+
 @contextmanager
 def tracked_run(stage: str, params: Mapping[str, Any], cfg: Mapping[str, Any] | None = None,
                 run_name: str | None = None, experiment: str | None = None,
@@ -172,13 +239,23 @@ def tracked_run(stage: str, params: Mapping[str, Any], cfg: Mapping[str, Any] | 
 
     tracking = (cfg or {}).get("tracking", {}) if cfg else {}
     use_experiment(experiment_name(experiment or stage, cfg), tracking.get("uri"))
+    mark_orphaned_runs(tracking.get("experiment_prefix", "voiceplan"))
+    tags = {**run_tags(stage, cfg), "voiceplan.host": socket.gethostname(), "voiceplan.pid": str(os.getpid())}
     parent = parent_run_id or os.environ.get(SWEEP_ENV) or None
     log = RunLog()
-    with mlflow.start_run(run_name=run_name or stage, tags=run_tags(stage, cfg), parent_run_id=parent,
-                          nested=parent is not None):
-        _log_params(params)
-        yield log
-        _log_collected(log)
+    with signals_raise_killed():
+        mlflow.start_run(run_name=run_name or stage, tags=tags, parent_run_id=parent, nested=parent is not None)
+        try:
+            _log_params(params)
+            yield log
+            _log_collected(log)
+        except Killed as exc:
+            mlflow.end_run(status="KILLED")
+            raise SystemExit(128 + exc.signum) from None
+        except BaseException:
+            mlflow.end_run(status="FAILED")
+            raise
+        mlflow.end_run(status="FINISHED")
 
 
 @contextmanager
