@@ -364,3 +364,6 @@ stages:
           cache: false
       - reports/results.md:
           cache: false
+    metrics:
+      - reports/metrics/paper_comparison.json:
+          cache: false

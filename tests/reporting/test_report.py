@@ -68,6 +68,8 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
     ours = {c.name: c for c in built["comparisons"]}
     assert ours["sr_rule_clean"].ours == 1.0 and ours["sr_rule_clean"].n == [20, 20]
     assert ours["sr_rule_wer_03"].ours == pytest.approx(0.12)
+    saved = json.loads((first / "metrics" / "paper_comparison.json").read_text())
+    assert saved["sr_rule_clean"] == {"paper": 1.0, "ours": 1.0, "n": 40}
     text = (first / "results.md").read_text()
     assert "profile `smoke`" in text and "Measured" in text and "CPUs" in text
     if llm:

@@ -35,6 +35,9 @@ def build(cfg: DictConfig) -> dict[str, Any]:
         write_json(plots_dir / f"{names[key]}.json", rows)
     paper = load_paper()
     compared = comparisons(measured, paper)
+    # ours beside the paper's as a metrics file (`dvc metrics show`, MLflow backfill); None: not produced yet
+    write_json(reports / "metrics" / "paper_comparison.json",
+               {c.name: {"paper": c.paper, "ours": c.ours, "n": sum(c.n)} for c in compared})
     results = write_results(reports / "results.md", compared, measured, {k: rows for k, (_, rows) in drawn.items()},
                             model=model, profile=profile, paper_model=paper["model"],
                             figure_paths={k: png for k, (png, _) in drawn.items()})
