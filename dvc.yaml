@@ -28,6 +28,25 @@ plots:
         reports/plots/baseline_wer.json: [sr, ec, empty, sr_or_empty]
   - reports/figures/datasets.png
   - reports/figures/baseline_wer.png
+  # the paper's result figures (stage report): the same data as its PNGs
+  - fig3_generalization:
+      template: bar_horizontal
+      x: sr
+      y:
+        reports/plots/fig3_generalization.json: label
+  - fig4_wer:
+      template: scatter
+      x: wer
+      y:
+        reports/plots/fig4_wer.json: [sr, ec, empty, sr_or_empty]
+  - fig5_ablation:
+      template: bar_horizontal
+      x: sr
+      y:
+        reports/plots/fig5_ablation.json: adaptation
+  - reports/figures/fig3_generalization.png
+  - reports/figures/fig4_wer.png
+  - reports/figures/fig5_ablation.png
 
 stages:
   generate_commands:
@@ -325,4 +344,92 @@ stages:
       - data/spoken
     metrics:
       - reports/metrics/asr.json:
+          cache: false
+
+  # One evaluation point per matrix item (`evaluate@<planner>-<adaptation>-<split>-<wer>`): `dvc repro`
+  # reruns only the points whose inputs changed. The LLM planner's adaptations join the matrix once its
+  # `train` stage exists.
+  evaluate:
+    matrix:
+      planner: [rule]
+      adaptation: [none]
+      split: ${noise.eval_splits}
+      wer: ${noise.wer_levels}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.wer=${item.wer}
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/language
+      - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
+      - data/noisy/${item.split}/wer_${item.wer}.jsonl
+    params:
+      - eval.out_dir
+      - eval.plans_dir
+    outs:
+      - data/plans/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
+    metrics:
+      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.json:
+          cache: false
+
+  # The paper's Fig. 3-5 and reports/results.md from the metrics files above (the paper's own numbers:
+  # src/voiceplan/reporting/paper_results.yaml). When the LLM's plan_eval stage lands, add its
+  # reports/metrics/llm.json to deps (a missing dependency stops `dvc repro`).
+  report:
+    cmd: python stages/report.py --from-params
+    deps:
+      - stages/report.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/report.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/reporting
+      - reports/metrics/baseline.json
+      - reports/metrics/baseline_wer.json
+      - reports/metrics/baseline_spoken.json
+      - reports/metrics/asr.json
+      - reports/metrics/eval
+    params:
+      - report
+      - model.name
+      - adaptation.name
+      - profile.name
+      - noise.eval_splits
+      - eval.out_dir
+    outs:
+      - reports/figures/fig3_generalization.png:
+          cache: false
+      - reports/figures/fig4_wer.png:
+          cache: false
+      - reports/figures/fig5_ablation.png:
+          cache: false
+      - reports/plots/fig3_generalization.json:
+          cache: false
+      - reports/plots/fig4_wer.json:
+          cache: false
+      - reports/plots/fig5_ablation.json:
+          cache: false
+      - reports/results.md:
+          cache: false
+    metrics:
+      - reports/metrics/paper_comparison.json:
           cache: false

@@ -955,6 +955,25 @@ eval:
   - operator_robocup2024
   operator_planners:
   - rule
+  planner: rule
+  adaptation: lora_gcd
+  split: gpsr2024_seen
+  wer: 0.0
+  out_dir: reports/metrics/eval
+  plans_dir: data/plans
+report:
+  generalization:
+  - - gpsr2024_seen
+    - gpsr2024_unseen
+  - - alfred_valid_seen
+    - alfred_valid_unseen
+  adaptations:
+  - none
+  - gcd
+  - lora
+  - lora_gcd
+  - fewshot
+  - fewshot_gcd
 limits:
   max_chars: 10000
   max_hypotheses: 16

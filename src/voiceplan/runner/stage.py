@@ -6,7 +6,9 @@ no Hydra output folder is written into the work tree for single runs.
 
 Before the stage's function runs, the hidden temp files that a killed earlier run left under the data
 and reports folders are removed (voiceplan.io.remove_stale_temps): DVC would otherwise find an unknown
-file inside a directory output and `dvc checkout` would refuse to overwrite it.
+file inside a directory output and `dvc checkout` would refuse to overwrite it. A multirun's points go through the configured
+Hydra launcher (`hydra/launcher=basic|joblib|submitit_local|submitit_slurm|slurm_example`), under an absolute
+sweep dir (submitit keeps its job folders there), with one MLflow parent run per sweep.
 """
 from __future__ import annotations
 
@@ -14,6 +16,7 @@ import logging
 import os
 import sys
 from collections.abc import Callable
+from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig
@@ -50,9 +53,14 @@ def run_stage(fn: Callable[[DictConfig], Any]) -> None:
     else:
         config_path, config_name = str(root / "conf"), "config"
     multirun = "-m" in argv or "--multirun" in argv
-    extra = QUIET + ([] if multirun else ["hydra.run.dir=."])
+    # the job is named after the stage script (not this module, where hydra.main is called)
+    extra = [*QUIET, f"hydra.job.name={Path(sys.argv[0]).stem}"] + ([] if multirun else ["hydra.run.dir=."])
     if multirun:
-        extra.append("hydra.sweep.dir=multirun/${now:%Y-%m-%d_%H-%M-%S}")
+        # an absolute sweep dir: submitit's job folders and logs live there, whatever cwd a job gets
+        if not any(a.startswith("hydra.sweep.dir=") for a in argv):
+            extra.append(f"hydra.sweep.dir={root}/multirun/${{now:%Y-%m-%d_%H-%M-%S}}")
+        # one MLflow parent run per sweep, whatever the launcher (basic, joblib, submitit)
+        extra.append("+hydra.callbacks.sweep_run._target_=voiceplan.tracking.sweep.SweepRun")
     sys.argv = [sys.argv[0], *argv, *extra]
 
     def _main(cfg: DictConfig) -> Any:

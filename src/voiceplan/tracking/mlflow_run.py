@@ -1,7 +1,9 @@
 """One MLflow run per stage execution, in a sqlite store at the repository root.
 
 Runs are grouped in one experiment per stage kind and tagged with the git revision and the DVC
-experiment name, so `make ui` shows which code and which `dvc exp` produced every number.
+experiment name, so `make ui` shows which code and which `dvc exp` produced every number. Evaluation
+points of every planner are the exception: they share the experiment `EVALUATION` (a parent run per
+stage run, a nested run per point), so its runs table compares them side by side.
 
 Kills: a run must not stay RUNNING forever when its stage is killed. While a run is open, SIGTERM and
 SIGINT raise `Killed`, which ends the run as KILLED (and lets `finally` blocks, e.g. temp-file cleanup,
@@ -10,7 +12,9 @@ host and pid, and the next `tracked_run` marks RUNNING runs of this host whose p
 """
 from __future__ import annotations
 
+import functools
 import os
+import re
 import signal
 import socket
 import subprocess
@@ -22,6 +26,15 @@ from typing import Any
 
 from voiceplan.paths import project_root, tracking_root
 
+# The one experiment holding every planner's evaluation points (rule and LLM, each adaptation, WER, split).
+EVALUATION = "evaluation"
+# What identifies an evaluation point (its params; also fields of its metrics file).
+POINT_PARAMS = ("model", "planner", "adaptation", "wer", "split", "sample_size")
+# The stages whose runs are evaluation points (the rest keep one experiment per stage).
+EVALUATION_STAGES = ("evaluate",)
+# Set while a Hydra multirun is open: the run id of the sweep's parent run.
+SWEEP_ENV = "VOICEPLAN_SWEEP_RUN_ID"
+
 
 def tracking_uri(configured: str | None = None) -> str:
     if configured:
@@ -31,12 +44,43 @@ def tracking_uri(configured: str | None = None) -> str:
     return f"sqlite:///{tracking_root() / 'mlflow.db'}"
 
 
+def artifact_root(uri: str) -> Path:
+    """`mlartifacts/` beside a sqlite store's file (a temp store keeps its artifacts), else at the root."""
+    if uri.startswith("sqlite:///"):
+        return Path(uri[len("sqlite:///"):]).resolve().parent / "mlartifacts"
+    return tracking_root() / "mlartifacts"
+
+
+def dvc_owned(root: Path) -> list[str]:
+    """Git pathspecs excluding what DVC writes: dvc.lock and every stage output of dvc.yaml (matrix
+    templates such as `${item.wer}` become globs)."""
+    import yaml
+
+    specs = [":(exclude)dvc.lock"]
+    path = root / "dvc.yaml"
+    stages = (yaml.safe_load(path.read_text(encoding="utf-8")) or {}).get("stages", {}) if path.exists() else {}
+    for stage in stages.values():
+        for key in ("outs", "metrics", "plots"):
+            for entry in stage.get(key) or []:
+                out = re.sub(r"\$\{[^}]*\}", "*", str(next(iter(entry)) if isinstance(entry, dict) else entry))
+                specs += [f":(exclude,glob){out}", f":(exclude,glob){out}/**"]
+    return specs
+
+
+@functools.lru_cache(maxsize=1)
 def git_revision() -> str:
+    """HEAD, `-dirty` when tracked files other than the pipeline's own outputs differ from it.
+
+    DVC deletes a stage's outputs before running it and rewrites dvc.lock after every stage it reruns; the
+    git-tracked ones (metrics, figures, cache: false) then read as deleted or modified, so every run of a
+    clean checkout's `dvc repro` was tagged `<rev>-dirty`. They are results, not inputs: the revision says
+    which code and config ran, so only those count. Cached: asked once per process."""
+    root = project_root()
     try:
-        rev = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True,
-                             cwd=project_root(), check=True).stdout.strip()
-        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no"], capture_output=True,
-                               text=True, cwd=project_root()).stdout.strip()
+        rev = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=root,
+                             check=True).stdout.strip()
+        dirty = subprocess.run(["git", "status", "--porcelain", "--untracked-files=no", "--", ".", *dvc_owned(root)],
+                               capture_output=True, text=True, cwd=root).stdout.strip()
         return rev + ("-dirty" if dirty else "")
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
@@ -62,7 +106,8 @@ class RunLog:
         self.artifacts: list[Path] = []
 
     def metric(self, name: str, value: float) -> None:
-        self.metrics[name] = float(value)
+        # MLflow names allow alphanumerics and _-. :/ only (report keys may be free text)
+        self.metrics[re.sub(r"[^\w\-. :/]", "_", name)] = float(value)
 
     def metrics_from(self, data: Mapping[str, Any], prefix: str = "") -> None:
         for key, value in flatten(data, prefix).items():
@@ -71,6 +116,57 @@ class RunLog:
 
     def artifact(self, path: str | os.PathLike[str]) -> None:
         self.artifacts.append(Path(path))
+
+
+def experiment_name(kind: str, cfg: Mapping[str, Any] | None = None) -> str:
+    tracking = (cfg or {}).get("tracking", {}) if cfg else {}
+    return f"{tracking.get('experiment_prefix', 'voiceplan')}/{kind}"
+
+
+def use_experiment(name: str, configured_uri: str | None = None) -> str:
+    """Point MLflow at our store and experiment `name` (created with artifacts beside the store, not in
+    the cwd, so a queued experiment's temporary copy keeps none); returns the experiment id."""
+    import mlflow
+
+    uri = tracking_uri(configured_uri)
+    mlflow.set_tracking_uri(uri)
+    if mlflow.get_experiment_by_name(name) is None:
+        mlflow.create_experiment(name, artifact_location=artifact_root(uri).as_uri())
+    return mlflow.set_experiment(name).experiment_id
+
+
+def provenance() -> dict[str, str]:
+    """Which code and which `dvc exp` made a run (tags of every run, params of evaluation points)."""
+    return {"git_revision": git_revision(), "dvc_experiment": os.environ.get("DVC_EXP_NAME", "workspace")}
+
+
+def run_tags(stage: str, cfg: Mapping[str, Any] | None = None) -> dict[str, str]:
+    tags = {**provenance(), "stage": stage}
+    if os.environ.get("DVC_STAGE"):  # set by DVC for every stage command: which (matrix) stage logged this
+        tags["dvc_stage"] = os.environ["DVC_STAGE"]
+    if cfg and "profile" in cfg:
+        tags["profile"] = str(cfg["profile"]["name"])
+    return tags
+
+
+def _log_params(params: Mapping[str, Any]) -> None:
+    import mlflow
+
+    items = [(k, str(v)[:6000]) for k, v in flatten(params).items()]
+    for i in range(0, len(items), 100):
+        mlflow.log_params(dict(items[i:i + 100]))
+
+
+def _log_collected(log: RunLog) -> None:
+    import mlflow
+
+    if log.metrics:
+        mlflow.log_metrics(log.metrics)
+    for path in log.artifacts:
+        if path.is_dir():
+            mlflow.log_artifacts(str(path), artifact_path=path.name)
+        elif path.exists():
+            mlflow.log_artifact(str(path))
 
 
 class Killed(BaseException):
@@ -134,39 +230,25 @@ def mark_orphaned_runs(prefix: str = "voiceplan") -> list[str]:
 
 @contextmanager
 def tracked_run(stage: str, params: Mapping[str, Any], cfg: Mapping[str, Any] | None = None,
-                run_name: str | None = None) -> Iterator[RunLog]:
-    """Open an MLflow run for `stage`, log `params`, and on exit the collected metrics and artifacts."""
+                run_name: str | None = None, experiment: str | None = None,
+                parent_run_id: str | None = None) -> Iterator[RunLog]:
+    """Open an MLflow run for `stage` (in experiment `experiment`, default the stage's own), log
+    `params`, and on exit the collected metrics and artifacts. Inside a Hydra multirun the run is
+    nested under the sweep's parent run (SWEEP_ENV, set by voiceplan.tracking.sweep.SweepRun)."""
     import mlflow
 
     tracking = (cfg or {}).get("tracking", {}) if cfg else {}
-    mlflow.set_tracking_uri(tracking_uri(tracking.get("uri")))
-    prefix = tracking.get("experiment_prefix", "voiceplan")
-    name = f"{prefix}/{stage}"
-    if mlflow.get_experiment_by_name(name) is None:
-        # Artifacts beside the store (not in the cwd), so a queued experiment's copy keeps none.
-        mlflow.create_experiment(name, artifact_location=(tracking_root() / "mlartifacts").as_uri())
-    mlflow.set_experiment(name)
-    mark_orphaned_runs(prefix)
-    tags = {"git_revision": git_revision(), "dvc_experiment": os.environ.get("DVC_EXP_NAME", "workspace"),
-            "stage": stage, "voiceplan.host": socket.gethostname(), "voiceplan.pid": str(os.getpid())}
-    if cfg and "profile" in cfg:
-        tags["profile"] = str(cfg["profile"]["name"])
+    use_experiment(experiment_name(experiment or stage, cfg), tracking.get("uri"))
+    mark_orphaned_runs(tracking.get("experiment_prefix", "voiceplan"))
+    tags = {**run_tags(stage, cfg), "voiceplan.host": socket.gethostname(), "voiceplan.pid": str(os.getpid())}
+    parent = parent_run_id or os.environ.get(SWEEP_ENV) or None
     log = RunLog()
     with signals_raise_killed():
-        mlflow.start_run(run_name=run_name or stage, tags=tags)
+        mlflow.start_run(run_name=run_name or stage, tags=tags, parent_run_id=parent, nested=parent is not None)
         try:
-            flat = {k: str(v)[:6000] for k, v in flatten(params).items()}
-            items = list(flat.items())
-            for i in range(0, len(items), 100):
-                mlflow.log_params(dict(items[i:i + 100]))
+            _log_params(params)
             yield log
-            if log.metrics:
-                mlflow.log_metrics(log.metrics)
-            for path in log.artifacts:
-                if path.is_dir():
-                    mlflow.log_artifacts(str(path), artifact_path=path.name)
-                elif path.exists():
-                    mlflow.log_artifact(str(path))
+            _log_collected(log)
         except Killed as exc:
             mlflow.end_run(status="KILLED")
             raise SystemExit(128 + exc.signum) from None
@@ -174,3 +256,19 @@ def tracked_run(stage: str, params: Mapping[str, Any], cfg: Mapping[str, Any] | 
             mlflow.end_run(status="FAILED")
             raise
         mlflow.end_run(status="FINISHED")
+
+
+@contextmanager
+def tracked_point(name: str, params: Mapping[str, Any], tags: Mapping[str, str] | None = None) -> Iterator[RunLog]:
+    """A nested run (one evaluation point) inside the open run; same params/metrics/artifacts logging."""
+    import mlflow
+
+    parent = mlflow.active_run()
+    if parent is None:
+        raise RuntimeError("tracked_point needs an open tracked_run (its parent)")
+    inherited = {k: v for k, v in parent.data.tags.items() if not k.startswith("mlflow.")}
+    log = RunLog()
+    with mlflow.start_run(run_name=name, nested=True, tags={**inherited, **(tags or {})}):
+        _log_params(params)
+        yield log
+        _log_collected(log)
