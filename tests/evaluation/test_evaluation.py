@@ -56,7 +56,9 @@ class KnownCommands:
 def cfg(tmp_path: Path):
     cfg = OmegaConf.create({
         "data": {"commands": {"splits": {"gen": {}}, "out_dir": str(tmp_path / "commands")},
-                 "alfred": {"out_dir": str(tmp_path / "alfred")}},
+                 "alfred": {"out_dir": str(tmp_path / "alfred")},
+                 "operator": {"eval_splits": {}, "train": {"split": "operator_train"},
+                              "out_dir": str(tmp_path / "operator")}},
         "noise": {"out_dir": str(tmp_path / "noisy"), "spoken": {"out_dir": str(tmp_path / "spoken")}},
     })
     write_jsonl(tmp_path / "commands" / "gen.jsonl",
