@@ -9,6 +9,20 @@ rooms:
   - {first: 301, last: 330, room: bedroom}
   - {first: 401, last: 430, room: bathroom}
 
+# Every object class of ALFRED (gen/constants.py OBJECTS): the names a plan may use for ALFRED scenes.
+objects: [AlarmClock, Apple, ArmChair, BaseballBat, BasketBall, Bathtub, BathtubBasin, Bed, Blinds, Book,
+          Boots, Bowl, Box, Bread, ButterKnife, Cabinet, Candle, Cart, CD, CellPhone, Chair, Cloth,
+          CoffeeMachine, CounterTop, CreditCard, Cup, Curtains, Desk, DeskLamp, DishSponge, Drawer,
+          Dresser, Egg, FloorLamp, Footstool, Fork, Fridge, GarbageCan, Glassbottle, HandTowel,
+          HandTowelHolder, HousePlant, Kettle, KeyChain, Knife, Ladle, Laptop, LaundryHamper,
+          LaundryHamperLid, Lettuce, LightSwitch, Microwave, Mirror, Mug, Newspaper, Ottoman, Painting,
+          Pan, PaperTowel, PaperTowelRoll, Pen, Pencil, PepperShaker, Pillow, Plate, Plunger, Poster, Pot,
+          Potato, RemoteControl, Safe, SaltShaker, ScrubBrush, Shelf, ShowerDoor, ShowerGlass, Sink,
+          SinkBasin, SoapBar, SoapBottle, Sofa, Spatula, Spoon, SprayBottle, Statue, StoveBurner,
+          StoveKnob, DiningTable, CoffeeTable, SideTable, TeddyBear, Television, TennisRacket, TissueBox,
+          Toaster, Toilet, ToiletPaper, ToiletPaperHanger, ToiletPaperRoll, Tomato, Towel, TowelHolder,
+          TVStand, Vase, Watch, WateringCan, Window, WineBottle]
+
 # Classes that can hold objects (gen/constants.py RECEPTACLES).
 receptacles: [ArmChair, BathtubBasin, Bed, Bowl, Box, Cabinet, Cart, CoffeeMachine, CoffeeTable, CounterTop,
               Cup, Desk, DiningTable, Drawer, Dresser, Fridge, GarbageCan, HandTowelHolder, LaundryHamper,

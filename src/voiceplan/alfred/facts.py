@@ -18,6 +18,7 @@ from voiceplan.world.state import ApplianceKind
 @dataclass(frozen=True)
 class AlfredFacts:
     rooms: tuple[tuple[int, int, str], ...]
+    objects: frozenset[str]              # lower-case names of every ALFRED object class
     receptacles: frozenset[str]          # lower-case names
     movable_receptacles: frozenset[str]  # lower-case names
     appliances: dict[str, ApplianceKind]  # lower-case location name -> kind
@@ -55,6 +56,7 @@ def facts() -> AlfredFacts:
         raw = yaml.safe_load(fh)
     return AlfredFacts(
         rooms=tuple((int(r["first"]), int(r["last"]), str(r["room"])) for r in raw["rooms"]),
+        objects=frozenset(name_of(c) for c in raw["objects"]),
         receptacles=frozenset(name_of(c) for c in raw["receptacles"]),
         movable_receptacles=frozenset(name_of(c) for c in raw["movable_receptacles"]),
         appliances={name_of(c): kind for c, kind in raw["appliances"].items()},

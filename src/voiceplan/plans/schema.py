@@ -22,6 +22,34 @@ FIELDS: tuple[str, ...] = (
 
 OPERATOR = "operator"
 
+# action -> (required fields, optional fields), as docs/actions.md lists them; any other field must be absent.
+# The executor checks plans against it and the decoding grammar is built from it.
+FIELD_RULES: dict[str, tuple[frozenset[str], frozenset[str]]] = {
+    name: (frozenset(req), frozenset(opt)) for name, req, opt in (
+        ("move_to", {"destination"}, set()),
+        ("find_object", {"object"}, {"object_info", "output"}),
+        ("pick", {"object"}, set()),
+        ("place", {"destination"}, {"object"}),
+        ("give", {"person"}, {"object"}),
+        ("find_person", set(), {"person", "person_info", "output"}),
+        ("follow", {"person"}, {"destination"}),
+        ("guide", {"person", "destination"}, set()),
+        ("say", {"text"}, {"person"}),
+        ("answer_question", set(), {"person"}),
+        ("ask", {"person", "text"}, {"output"}),
+        ("count", {"output"}, {"object", "object_info", "person", "person_info"}),
+        ("describe", set(), {"object", "object_info", "person", "person_info", "output"}),
+        ("open", {"destination"}, set()),
+        ("close", {"destination"}, set()),
+        ("toggle", {"object"}, set()),
+        ("heat", {"object"}, set()),
+        ("cool", {"object"}, set()),
+        ("clean", {"object"}, set()),
+    )
+}
+# these take exactly one of object / person (object_info goes with object, person_info with person)
+EITHER_OBJECT_OR_PERSON = frozenset({"count", "describe"})
+
 
 class Action(BaseModel):
     """One executor action; unset fields are omitted when serialised."""

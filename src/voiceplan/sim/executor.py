@@ -14,7 +14,7 @@ from functools import cached_property
 from typing import Any
 
 from voiceplan.plans.parse import parse_plan
-from voiceplan.plans.schema import FIELDS, OPERATOR, Action, Plan
+from voiceplan.plans.schema import EITHER_OBJECT_OR_PERSON, FIELD_RULES, FIELDS, OPERATOR, Action, Plan
 from voiceplan.sim.compile import CompiledWorld, WorldCache
 from voiceplan.sim.net import EMPTY, FACT_PLACES, PLACES, ActionNet, MultiSet, Substitution, build_action_net
 from voiceplan.sim.refs import ROBOT, WorldIndex, here
@@ -22,32 +22,6 @@ from voiceplan.sim.vocabulary import norm, norm_text, vocabulary
 from voiceplan.world.state import WorldState
 
 _VAR = re.compile(r"\{\s*([^{}\s]+)\s*\}")
-
-# action -> (required fields, optional fields); docs/actions.md. Any other field must be absent.
-FIELD_RULES: dict[str, tuple[frozenset[str], frozenset[str]]] = {
-    name: (frozenset(req), frozenset(opt)) for name, req, opt in (
-        ("move_to", {"destination"}, set()),
-        ("find_object", {"object"}, {"object_info", "output"}),
-        ("pick", {"object"}, set()),
-        ("place", {"destination"}, {"object"}),
-        ("give", {"person"}, {"object"}),
-        ("find_person", set(), {"person", "person_info", "output"}),
-        ("follow", {"person"}, {"destination"}),
-        ("guide", {"person", "destination"}, set()),
-        ("say", {"text"}, {"person"}),
-        ("answer_question", set(), {"person"}),
-        ("ask", {"person", "text"}, {"output"}),
-        ("count", {"output"}, {"object", "object_info", "person", "person_info"}),
-        ("describe", set(), {"object", "object_info", "person", "person_info", "output"}),
-        ("open", {"destination"}, set()),
-        ("close", {"destination"}, set()),
-        ("toggle", {"object"}, set()),
-        ("heat", {"object"}, set()),
-        ("cool", {"object"}, set()),
-        ("clean", {"object"}, set()),
-    )
-}
-EITHER_OBJECT_OR_PERSON = frozenset({"count", "describe"})
 
 
 class Blocked(Exception):
