@@ -11,8 +11,13 @@ plots:
       x: wer
       y:
         reports/plots/baseline_wer.json: [sr, ec, empty, sr_or_empty]
+  - train_curve:
+      x: step
+      y:
+        reports/plots/train_curve.json: [dev_action_success, dev_sr, loss]
   - reports/figures/datasets.png
   - reports/figures/baseline_wer.png
+  - reports/figures/train_curve.png
 
 stages:
   generate_commands:
@@ -153,4 +158,64 @@ stages:
       - data/spoken
     metrics:
       - reports/metrics/asr.json:
+          cache: false
+
+  # LoRA fine-tuning with early stopping on dev action success. Checkpoints go to ${train.work_dir}
+  # (outside the outs, which DVC deletes before running the stage), so a killed run resumes there.
+  train:
+    cmd: python stages/train.py --from-params
+    deps:
+      - stages/train.py
+      - src/voiceplan/pipeline/train.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/training
+      - src/voiceplan/llm
+      - src/voiceplan/planners
+      - src/voiceplan/evaluation
+      - src/voiceplan/sim
+      - src/voiceplan/reporting/train_curve.py
+      - ${train.data}
+      - models/${model.name}
+    params:
+      - seed
+      - model
+      - adaptation
+      - prompt
+      - train
+    outs:
+      - ${train.out_dir}
+      - reports/plots/train_curve.json:
+          cache: false
+      - reports/figures/train_curve.png:
+          cache: false
+    metrics:
+      - reports/metrics/train.json:
+          cache: false
+
+  plan_eval:
+    cmd: python stages/plan_eval.py --from-params
+    deps:
+      - stages/plan_eval.py
+      - src/voiceplan/pipeline/plan_eval.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/llm
+      - src/voiceplan/planners
+      - src/voiceplan/evaluation
+      - src/voiceplan/sim
+      - data/commands
+      - data/alfred
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - model
+      - adaptation
+      - prompt
+      - train.out_dir
+      - eval.splits
+      - eval.llm
+    outs:
+      - ${eval.llm.plans_dir}
+    metrics:
+      - reports/metrics/llm.json:
           cache: false

@@ -10,6 +10,10 @@ profile:
     alfred_max_per_split: null
     catastrophic_train: 689
     spoken_per_split: 200
+    llm_eval: null          # every example of every split
+train:                      # the paper: up to 50 epochs, early stopping every 50 steps (conf/train/default.yaml)
+  max_epochs: 50
+  eval_every: 50
 noise:
   spoken:
     diverse: true           # as in the paper (Vijayakumar et al. diverse beam search)

@@ -11,3 +11,20 @@ profile:
     alfred_max_per_split: null
     catastrophic_train: 689
     spoken_per_split: 10
+    llm_eval:               # plan_eval sample per split (null or absent: all); sized for the 60-minute make repro
+      gpsr_train: 20
+      egpsr_train: 20
+      gpsr2024_seen: 40
+      gpsr2024_unseen: 40
+      alfred_train: 20
+      alfred_valid_seen: 40
+      alfred_valid_unseen: 40
+train:                      # a wall-clock budget on the 2-core CPU; lr: see the README (the paper's 2e-4 is too slow here)
+  budget_minutes: 30
+  learning_rate: 1.0e-3
+  lr_scheduler: constant_with_warmup
+  warmup_steps: 5
+  eval_every: 15
+  patience: 4
+  dev:
+    per_split: 12

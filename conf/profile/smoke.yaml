@@ -1,5 +1,7 @@
 # @package _global_
 # A handful of everything: the same code paths as `quick`, in seconds (used by `make test`).
+defaults:
+  - override /model: tiny_random   # the LLM stages run a tiny random Llama: code path, not quality
 profile:
   name: smoke
   sizes:
@@ -10,6 +12,22 @@ profile:
     alfred_max_per_split: 12     # null: every trajectory
     catastrophic_train: 6
     spoken_per_split: 2
+    llm_eval:               # plan_eval sample per split (null or absent: all)
+      gpsr_train: 3
+      egpsr_train: 3
+      gpsr2024_seen: 4
+      gpsr2024_unseen: 4
+      alfred_train: 3
+      alfred_valid_seen: 3
+      alfred_valid_unseen: 3
+train:                      # a few steps on tiny_random: code path, not quality
+  max_steps: 4
+  eval_every: 2
+  patience: 2
+  grad_accum: 1
+  limit: 24
+  dev:
+    per_split: 2
 noise:
   spoken:
     model: tiny.en          # the small recogniser, plain beam search: seconds, not minutes

@@ -1,8 +1,38 @@
-# LoRA fine-tuning (the paper: r = alpha = 16, AdamW 8-bit, lr 2e-4, batch 2 x 4 accumulation,
-# early stopping on action success rate every 50 steps). Filled by the LLM issue.
+# LoRA fine-tuning (stage `train`, voiceplan.training). The paper's recipe: r = alpha = 16 on all linear
+# projections, AdamW (8-bit on CUDA for the 4-bit model), lr 2e-4, batch 2 x 4 accumulation, early stopping on
+# the dev action success rate every 50 steps, up to 50 epochs. Profiles override the budget (conf/profile).
 lora_r: 16
 lora_alpha: 16
+lora_dropout: 0.0              # 0.05 costs 25-30 % of a step on this CPU
+target_modules: all-linear
 learning_rate: 2.0e-4
+lr_scheduler: linear           # transformers' lr_scheduler_type (constant_with_warmup for wall-clock budgets)
+warmup_steps: 0
+weight_decay: 0.0
 batch_size: 2
 grad_accum: 4
-eval_every: 50
+optim: auto                    # auto: adamw_8bit for a 4-bit model on CUDA (the paper), else adamw_torch
+max_length: 1024               # longer prompt + plan: the example is dropped (counted), never truncated
+gradient_checkpointing: auto   # auto: on with CUDA, off on CPU (it does not pay there)
+dtype: auto                    # autocast dtype (voiceplan.llm.models.pick_dtype): bf16 where supported, else fp32
+threads: null                  # torch threads; null: torch's default
+# early stopping (voiceplan.training.callback)
+eval_every: 50                 # optimizer steps between dev evaluations (and checkpoints)
+patience: 5                    # evaluations without gain before stopping
+min_delta: 0.0
+max_epochs: 50
+max_steps: null                # null: max_epochs decides
+budget_minutes: null           # wall-clock budget for training (evaluations included); null: none
+# data (voiceplan.training.data): the noisy training set of stage inject_noise
+data: ${noise.out_dir}/train.jsonl
+clean_copies: false            # true: also each clean command as a single hypothesis (what clean eval splits look like)
+limit: null                    # a seeded sample of this many training examples; null: all
+dev:
+  per_split: 20                # dev commands held out of each training split (all their copies leave training)
+  seed: ${seed}
+dev_batch_size: 16             # LLMPlanner batch for the dev evaluation
+# where things go: checkpoints outside the DVC outputs (DVC deletes outs before it runs a stage), so a
+# killed run resumes; the kept adapter is the stage's output
+work_dir: checkpoints/${model.name}-lora
+out_dir: models/${model.name}-lora
+save_total_limit: 2

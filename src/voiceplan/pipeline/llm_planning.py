@@ -1,0 +1,32 @@
+"""What the LLM stages share: which arena a split plans in, and the one way to build their planner.
+
+Training's dev evaluation and `plan_eval` must plan alike (same planner, prompt and GCD setting), so both
+build it here.
+"""
+from __future__ import annotations
+
+from typing import Any
+
+from omegaconf import DictConfig, OmegaConf
+
+
+def plain(node: Any) -> Any:
+    """A config node as plain Python (interpolations resolved); anything else unchanged."""
+    return OmegaConf.to_container(node, resolve=True) if isinstance(node, DictConfig) else node
+
+
+def arena_key(cfg: DictConfig, split: str) -> str:
+    """Which arena a split's commands live in (`seen`, `unseen`), or `alfred` (each scene its own world)."""
+    if split in cfg.data.commands.splits:
+        return str(cfg.data.commands.splits[split].arena)
+    return "alfred"
+
+
+def llm_planner(cfg: DictConfig, key: str, loaded: Any, batch_size: int) -> Any:
+    """The LLMPlanner for an arena key (`arena_key`), with the configured prompt and GCD setting."""
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.planners.llm import LLMPlanner
+
+    arena = None if key == "alfred" else load_arena(cfg.arenas[key])
+    return LLMPlanner(arena, loaded=loaded, gcd=bool(cfg.adaptation.gcd), prompt_cfg=plain(cfg.prompt),
+                      batch_size=batch_size)

@@ -1,0 +1,68 @@
+"""Stage `plan_eval`: the trained default model (with its adaptation: LoRA adapter, GCD) plans every eval
+split's clean commands and the simulator scores them.
+
+Outputs: `reports/metrics/llm.json` (per split: n, SR, GC, EC, action success, empty, invalid, SR-or-empty,
+and by task type) and the plans under `data/plans/<split>.jsonl` (`voiceplan plan` format). Each split is
+sampled (seeded) to the profile's size, so `quick` fits its time budget.
+"""
+from __future__ import annotations
+
+import random
+from collections.abc import Sequence
+from pathlib import Path
+from typing import Any
+
+from omegaconf import DictConfig
+
+from voiceplan.datasets.example import Example
+from voiceplan.io import write_json, write_jsonl
+from voiceplan.pipeline.datasets import dataset_path, load_examples
+from voiceplan.pipeline.stage import StageError
+from voiceplan.pipeline.llm_planning import arena_key, llm_planner, plain
+from voiceplan.tracking import tracked_run
+
+REPORTED = ("n", "sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_empty")
+
+
+def sample(examples: Sequence[Example], size: int | None, seed: int, split: str) -> list[Example]:
+    """A seeded sample of `size` examples in file order (all of them when `size` is null or larger)."""
+    if size is None or size >= len(examples):
+        return list(examples)
+    rng = random.Random(f"{seed}/plan_eval/{split}")
+    keep = set(rng.sample(range(len(examples)), int(size)))
+    return [e for i, e in enumerate(examples) if i in keep]
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    from voiceplan.evaluation import evaluate_planner
+    from voiceplan.llm.models import ModelUnavailable, load_model
+
+    spec = cfg.eval.llm
+    adapter = Path(cfg.train.out_dir) if cfg.adaptation.lora else None
+    if adapter is not None and not (adapter / "adapter_config.json").exists():
+        raise StageError(f"no trained adapter in {adapter}: run `dvc repro train` first")
+    params = {"model": plain(cfg.model), "adaptation": plain(cfg.adaptation), "eval.llm": plain(spec),
+              "eval.splits": list(cfg.eval.splits), "adapter": str(adapter) if adapter else None}
+    results: dict[str, Any] = {}
+    with tracked_run("plan_eval", params, cfg) as run_log:
+        try:
+            loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(spec.dtype))
+        except ModelUnavailable as exc:
+            raise StageError(str(exc)) from None
+        planners: dict[str, Any] = {}
+        sizes = plain(spec.sample) or {}
+        for split in cfg.eval.splits:
+            examples = sample(load_examples(dataset_path(cfg, split)), sizes.get(split), int(cfg.seed), split)
+            key = arena_key(cfg, split)
+            if key not in planners:
+                planners[key] = llm_planner(cfg, key, loaded, int(spec.batch_size))
+            records, metrics = evaluate_planner(planners[key], examples, desc=f"llm {split}")
+            write_jsonl(Path(spec.plans_dir) / f"{split}.jsonl", records)
+            overall = metrics["overall"]
+            results[split] = {**{k: overall[k] for k in REPORTED}, "by_task_type": {
+                task: {k: m[k] for k in REPORTED} for task, m in metrics.get("by_task_type", {}).items()}}
+        out = Path(cfg.paths.reports) / "metrics" / "llm.json"
+        write_json(out, results)
+        run_log.metrics_from({s: {k: v for k, v in m.items() if k != "by_task_type"} for s, m in results.items()})
+        run_log.artifact(out)
+    return results

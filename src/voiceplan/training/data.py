@@ -1,0 +1,116 @@
+"""Training records for the LLM planner: examples -> prompt/completion pairs, and the early-stopping dev slice.
+
+The training set is the paper's: the training splits (`noise.train_splits`) at 10 % WER with four hypotheses
+plus the catastrophic examples whose plan is empty, both in `data/noisy/train.jsonl` (stage inject_noise);
+optionally also the clean commands as a single hypothesis (`train.clean_copies`), which is what the clean
+evaluation splits look like.
+
+The dev slice that early stopping watches is a fixed, seeded share of the training *commands*: every copy of
+a dev command (noisy, catastrophic, clean) leaves the training set, so the model is never scored on a command
+it was trained on, and no evaluation split is ever touched.
+"""
+from __future__ import annotations
+
+import random
+from collections import defaultdict
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from voiceplan.datasets.example import Example
+
+CATASTROPHIC_SUFFIX = "#catastrophic"
+
+
+def base_id(example_id: str) -> str:
+    """The id of the command an example was made from (a catastrophic copy names its source)."""
+    return example_id.split("#", 1)[0]
+
+
+@dataclass
+class TrainingData:
+    """What the trainer needs: training examples, the dev examples, and how they were chosen."""
+
+    train: list[Example]
+    dev: list[Example]
+    dev_ids: list[str]            # base ids of the dev commands (sorted)
+    summary: dict[str, Any]
+
+
+def hypotheses_for(example: Example) -> list[str]:
+    """What the planner sees for an example: its hypotheses, or the clean command as the only one."""
+    return list(example.hypotheses) if example.hypotheses else [example.command]
+
+
+def clean_copy(example: Example) -> Example:
+    """The clean command as one hypothesis (drops the noise fields)."""
+    return example.model_copy(update={"hypotheses": None, "noise": None, "id": f"{example.id}#clean"})
+
+
+def choose_dev_ids(examples: Sequence[Example], per_split: int, seed: int) -> list[str]:
+    """`per_split` command ids from each training split, drawn with `seed` (sorted, so the choice is stable).
+
+    Only commands with a non-catastrophic copy are candidates; their catastrophic copies come along.
+    """
+    by_split: dict[str, list[str]] = defaultdict(list)
+    for example in examples:
+        if not example.id.endswith(CATASTROPHIC_SUFFIX):
+            by_split[example.split].append(example.id)
+    rng = random.Random(seed)
+    chosen: list[str] = []
+    for split in sorted(by_split):
+        ids = sorted(set(by_split[split]))
+        chosen.extend(rng.sample(ids, min(per_split, len(ids))))
+    return sorted(chosen)
+
+
+def split_training_data(examples: Sequence[Example], *, dev_per_split: int, seed: int,
+                        clean_copies: bool = False, limit: int | None = None) -> TrainingData:
+    """Partition `examples` (the noisy training file) into training and dev examples.
+
+    `limit` keeps a seeded sample of that many training examples (tests and tiny profiles); the dev slice is
+    chosen first, so it does not depend on `limit`.
+    """
+    dev_ids = choose_dev_ids(examples, dev_per_split, seed)
+    held = set(dev_ids)
+    train = [e for e in examples if base_id(e.id) not in held]
+    dev = [e for e in examples if base_id(e.id) in held]
+    if clean_copies:
+        train += [clean_copy(e) for e in train if not e.id.endswith(CATASTROPHIC_SUFFIX)]
+    if limit is not None and len(train) > limit:
+        train = random.Random(seed + 1).sample(train, limit)
+    summary = {
+        "train": len(train), "dev": len(dev), "dev_commands": len(dev_ids),
+        "train_catastrophic": sum(e.id.endswith(CATASTROPHIC_SUFFIX) for e in train),
+        "dev_catastrophic": sum(e.id.endswith(CATASTROPHIC_SUFFIX) for e in dev),
+        "train_by_split": _count(train), "dev_by_split": _count(dev),
+    }
+    return TrainingData(train=train, dev=dev, dev_ids=dev_ids, summary=summary)
+
+
+def _count(examples: Sequence[Example]) -> dict[str, int]:
+    counts: dict[str, int] = defaultdict(int)
+    for e in examples:
+        counts[e.split] += 1
+    return dict(sorted(counts.items()))
+
+
+def to_records(examples: Sequence[Example], tokenizer: Any, prompt_cfg: Mapping[str, Any]) -> list[dict[str, str]]:
+    """trl's prompt/completion records: the chat-templated prompt (what inference renders, to the token) and
+    the plan JSON with the template's end of turn; the loss is taken on the completion only."""
+    from voiceplan.llm.prompt import render_completion, render_prompt
+
+    return [{"prompt": render_prompt(tokenizer, hypotheses_for(e), e.map, prompt_cfg),
+             "completion": render_completion(e.plan, tokenizer)} for e in examples]
+
+
+def load_training_data(path: str | Path, *, dev_per_split: int, seed: int, clean_copies: bool = False,
+                       limit: int | None = None) -> TrainingData:
+    """Read `data/noisy/train.jsonl` (stage inject_noise) and split it; a missing file names its stage."""
+    from voiceplan.pipeline.datasets import load_examples
+
+    if not Path(path).exists():
+        raise FileNotFoundError(f"{path} is missing: run `dvc repro inject_noise` first")
+    return split_training_data(load_examples(path), dev_per_split=dev_per_split, seed=seed,
+                               clean_copies=clean_copies, limit=limit)

@@ -1,0 +1,218 @@
+"""LoRA supervised fine-tuning with trl's SFTTrainer, resumable from the last checkpoint.
+
+The recipe is `conf/train` (the paper's: r = alpha = 16 on all linear projections, lr 2e-4, batch 2 x 4
+accumulation); the loss is on the completion (the plan) only; bf16 autocast where
+`voiceplan.llm.models.pick_dtype` finds it supported; 8-bit AdamW for a 4-bit model on CUDA as in the
+paper. One adapter serves both `lora` and `lora_gcd` (GCD is inference-only).
+"""
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from voiceplan.training.callback import STATE_FILE, ActionSuccessCallback, EarlyStoppingState
+from voiceplan.training.checkpoints import last_checkpoint
+
+log = logging.getLogger("voiceplan.training")
+
+
+@dataclass
+class TrainSpec:
+    """The knobs of `conf/train` that shape the optimisation (see conf/train/default.yaml for each one)."""
+
+    lora_r: int = 16
+    lora_alpha: int = 16
+    lora_dropout: float = 0.0
+    target_modules: str | list[str] = "all-linear"
+    learning_rate: float = 2e-4
+    lr_scheduler: str = "linear"
+    warmup_steps: int = 0
+    weight_decay: float = 0.0
+    batch_size: int = 2
+    grad_accum: int = 4
+    optim: str = "auto"
+    max_length: int = 1024
+    gradient_checkpointing: str | bool = "auto"
+    dtype: str = "auto"
+    threads: int | None = None
+    eval_every: int = 50
+    patience: int = 5
+    min_delta: float = 0.0
+    max_epochs: float = 50.0
+    max_steps: int | None = None
+    budget_minutes: float | None = None
+    save_total_limit: int = 2
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @classmethod
+    def from_cfg(cls, cfg: Mapping[str, Any]) -> "TrainSpec":
+        known = set(cls.__dataclass_fields__) - {"extra"}
+        values = {k: v for k, v in cfg.items() if k in known}
+        if isinstance(values.get("target_modules"), Sequence) and not isinstance(values["target_modules"], str):
+            values["target_modules"] = list(values["target_modules"])
+        return cls(**values, extra={k: v for k, v in cfg.items() if k not in known})
+
+
+@dataclass
+class TrainOutcome:
+    steps: int
+    seconds: float
+    best_step: int
+    best_action_success: float
+    stopped: str | None
+    resumed_from: int | None
+    curve: list[dict[str, Any]]
+    losses: list[dict[str, Any]]
+    best_adapter: Path
+    n_train: int
+    trainable_params: int
+
+
+def lora_config(spec: TrainSpec) -> "LoraConfig":
+    from peft import LoraConfig
+
+    return LoraConfig(r=spec.lora_r, lora_alpha=spec.lora_alpha, lora_dropout=spec.lora_dropout,
+                      target_modules=spec.target_modules, bias="none", task_type="CAUSAL_LM")
+
+
+def use_gradient_checkpointing(spec: TrainSpec, cuda: bool) -> bool:
+    """`auto`: on with CUDA (memory is the limit there), off on CPU (a probe: ≈ 40 % slower, no gain)."""
+    if spec.gradient_checkpointing == "auto":
+        return cuda
+    return bool(spec.gradient_checkpointing)
+
+
+def pick_optim(spec: TrainSpec, cuda: bool, four_bit: bool) -> str:
+    if spec.optim != "auto":
+        return spec.optim
+    return "adamw_8bit" if cuda and four_bit else "adamw_torch"
+
+
+def sft_config(spec: TrainSpec, *, work_dir: Path, bf16: bool, cuda: bool, four_bit: bool, seed: int) -> "SFTConfig":
+    from trl import SFTConfig
+
+    return SFTConfig(
+        output_dir=str(work_dir),
+        per_device_train_batch_size=spec.batch_size,
+        gradient_accumulation_steps=spec.grad_accum,
+        learning_rate=spec.learning_rate,
+        lr_scheduler_type=spec.lr_scheduler,
+        warmup_steps=spec.warmup_steps,
+        weight_decay=spec.weight_decay,
+        num_train_epochs=spec.max_epochs,
+        max_steps=spec.max_steps if spec.max_steps else -1,
+        optim=pick_optim(spec, cuda, four_bit),
+        bf16=bf16,
+        use_cpu=not cuda,
+        gradient_checkpointing=use_gradient_checkpointing(spec, cuda),
+        completion_only_loss=True,
+        max_length=None,               # over-long records are dropped before, never truncated (the plan is at the end)
+        logging_steps=1,
+        save_strategy="steps",
+        save_steps=spec.eval_every,
+        save_total_limit=spec.save_total_limit,
+        eval_strategy="no",            # the callback evaluates: planning + simulation, not a loss
+        report_to="none",              # MLflow logging is ours (nested under the stage's run)
+        restore_callback_states_from_checkpoint=False,   # our callback restores its own state
+        seed=seed,
+        data_seed=seed,
+        dataloader_num_workers=0,
+        disable_tqdm=True,
+    )
+
+
+def drop_long(records: Sequence[Mapping[str, str]], tokenizer: Any, max_length: int) -> tuple[list[dict[str, str]], int]:
+    """Records whose prompt + completion fit `max_length` tokens, and how many did not (truncation would cut
+    the plan off, which is worse than leaving the example out)."""
+    kept = [dict(r) for r in records
+            if len(tokenizer(r["prompt"] + r["completion"], add_special_tokens=False)["input_ids"]) <= max_length]
+    return kept, len(records) - len(kept)
+
+
+def resume_state(work_dir: Path, best_dir: Path) -> tuple[Path | None, EarlyStoppingState | None]:
+    """The checkpoint to resume from and its early-stopping state (None, None: start afresh).
+
+    A kill between keeping a new best adapter and the next checkpoint leaves the best adapter newer than the
+    checkpoint's state; its own record (`best.json`) then wins, since that adapter and its score are real.
+    """
+    import json
+
+    checkpoint = last_checkpoint(work_dir, STATE_FILE)
+    if checkpoint is None:
+        return None, None
+    state = EarlyStoppingState.load(checkpoint)
+    record = best_dir.parent / f"{best_dir.name}.json"
+    if record.exists() and best_dir.exists():
+        kept = json.loads(record.read_text(encoding="utf-8"))
+        if int(kept["step"]) > state.best_step:
+            state.best, state.best_step = float(kept["action_success"]), int(kept["step"])
+    return checkpoint, state
+
+
+def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: TrainSpec, *, work_dir: str | Path,
+                  evaluate: Any, seed: int, log_metrics: Any = None) -> TrainOutcome:
+    """Fine-tune a LoRA adapter on `loaded.model`; resumes from the newest complete checkpoint in `work_dir`.
+
+    `evaluate(model) -> {"action_success", ...}` scores the dev slice (callback.DevEvaluator).
+    """
+    import torch
+    from datasets import Dataset
+    from trl import SFTTrainer
+
+    work_dir = Path(work_dir)
+    best_dir = work_dir / "best"
+    if spec.threads:
+        torch.set_num_threads(int(spec.threads))
+    cuda = torch.cuda.is_available()
+    bf16 = loaded.dtype == torch.bfloat16
+    four_bit = bool(getattr(loaded.model, "is_loaded_in_4bit", False))
+    checkpoint, state = resume_state(work_dir, best_dir)
+    budget_s = spec.budget_minutes * 60 if spec.budget_minutes else None
+    if state is not None and state.stopped == "budget" and (budget_s is None or state.elapsed_s < budget_s):
+        state.stopped = None            # a larger budget than the one that stopped it: train on
+    if state is not None and state.stopped:
+        # training already ended (only the stage's outputs were lost): nothing left to train
+        log.info("training in %s already stopped (%s) at step %d", work_dir, state.stopped,
+                 state.curve[-1]["step"] if state.curve else 0)
+        return _outcome(state, steps=state.curve[-1]["step"] if state.curve else 0, resumed=_step_of(checkpoint),
+                        best_dir=best_dir, n_train=len(records), trainable=0)
+    callback = ActionSuccessCallback(
+        evaluate, eval_every=spec.eval_every, patience=spec.patience, best_dir=best_dir, min_delta=spec.min_delta,
+        budget_s=budget_s, state=state, log_metrics=log_metrics)
+    if log_metrics and state is not None:      # the new MLflow run shows the whole curve, not only its part
+        for entry in state.losses:
+            log_metrics({"loss": entry["loss"], "learning_rate": entry["learning_rate"]}, entry["step"])
+        for entry in state.curve:
+            log_metrics({k: float(v) for k, v in entry.items() if k.startswith("dev_")}, entry["step"])
+    trainer = SFTTrainer(
+        model=loaded.model,
+        args=sft_config(spec, work_dir=work_dir, bf16=bf16, cuda=cuda, four_bit=four_bit, seed=seed),
+        train_dataset=Dataset.from_list([dict(r) for r in records]),
+        processing_class=loaded.tokenizer,
+        peft_config=lora_config(spec),
+        callbacks=[callback],
+    )
+    trainable = sum(p.numel() for p in trainer.model.parameters() if p.requires_grad)
+    started = time.monotonic()
+    result = trainer.train(resume_from_checkpoint=str(checkpoint) if checkpoint else None)
+    log.info("trained %d steps in %.0f s (this run)", result.global_step, time.monotonic() - started)
+    if callback.state.stopped is None:
+        callback.state.stopped = "max_steps"
+    return _outcome(callback.state, steps=result.global_step, resumed=_step_of(checkpoint), best_dir=best_dir,
+                    n_train=len(records), trainable=trainable)
+
+
+def _step_of(checkpoint: Path | None) -> int | None:
+    return int(checkpoint.name.split("-")[-1]) if checkpoint else None
+
+
+def _outcome(state: EarlyStoppingState, *, steps: int, resumed: int | None, best_dir: Path, n_train: int,
+             trainable: int) -> TrainOutcome:
+    return TrainOutcome(steps=steps, seconds=round(state.elapsed_s, 2), best_step=state.best_step,
+                        best_action_success=state.best, stopped=state.stopped, resumed_from=resumed,
+                        curve=list(state.curve), losses=list(state.losses), best_adapter=best_dir,
+                        n_train=n_train, trainable_params=trainable)

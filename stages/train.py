@@ -1,0 +1,6 @@
+"""DVC stage: LoRA fine-tuning with early stopping on dev action success (voiceplan.pipeline.train)."""
+from voiceplan.pipeline import train
+from voiceplan.pipeline.stage import run_stage
+
+if __name__ == "__main__":
+    run_stage(train.run)
