@@ -12,7 +12,7 @@ weight_decay: 0.0
 batch_size: 2
 grad_accum: 4
 optim: auto                    # auto: adamw_8bit for a 4-bit model on CUDA (the paper), else adamw_torch
-max_length: 1024               # longer prompt + plan: the example is dropped (counted), never truncated
+max_length: 1536               # longer prompt + plan: the example is dropped (counted), never truncated
 gradient_checkpointing: auto   # auto: on with CUDA, off on CPU (it does not pay there)
 dtype: auto                    # autocast dtype (voiceplan.llm.models.pick_dtype): bf16 where supported, else fp32
 threads: null                  # torch threads; null: torch's default

@@ -30,6 +30,9 @@ def publish_dir(target: str | Path, write: Callable[[Path], Any]) -> Path:
     target = Path(target)
     target.parent.mkdir(parents=True, exist_ok=True)
     tmp = Path(tempfile.mkdtemp(prefix=f".{target.name}.", suffix=".tmp", dir=target.parent))
+    umask = os.umask(0)
+    os.umask(umask)
+    os.chmod(tmp, 0o777 & ~umask)   # mkdtemp makes 0700; the kept adapter gets the usual permissions
     try:
         write(tmp)
         previous = target.resolve() if target.is_symlink() else None

@@ -35,7 +35,7 @@ class TrainSpec:
     batch_size: int = 2
     grad_accum: int = 4
     optim: str = "auto"
-    max_length: int = 1024
+    max_length: int = 1536
     gradient_checkpointing: str | bool = "auto"
     dtype: str = "auto"
     threads: int | None = None
@@ -108,7 +108,7 @@ def sft_config(spec: TrainSpec, *, work_dir: Path, bf16: bool, cuda: bool, four_
         optim=pick_optim(spec, cuda, four_bit),
         bf16=bf16,
         use_cpu=not cuda,
-        gradient_checkpointing=use_gradient_checkpointing(spec, cuda),
+        activation_checkpointing=use_gradient_checkpointing(spec, cuda),
         completion_only_loss=True,
         max_length=None,               # over-long records are dropped before, never truncated (the plan is at the end)
         logging_steps=1,

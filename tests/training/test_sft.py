@@ -1,0 +1,79 @@
+"""LoRA SFT on the tiny random Llama: the loss falls; the early-stopping callback evaluates, logs, keeps the
+best adapter (atomically) and stops on patience; an already finished run is not trained again."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from voiceplan.training.callback import STATE_FILE
+from voiceplan.training.data import split_training_data, to_records
+from voiceplan.training.sft import TrainSpec, train_adapter
+
+
+@pytest.fixture(scope="module")
+def records(noisy_train, tiny_model_cfg, prompt_cfg):
+    from voiceplan.llm.models import load_model
+
+    tokenizer = load_model(tiny_model_cfg, dtype="fp32").tokenizer
+    return to_records(split_training_data(noisy_train, dev_per_split=2, seed=0).train, tokenizer, prompt_cfg)
+
+
+class Scripted:
+    """A dev evaluator with fixed scores (the callback's decisions, isolated from planning)."""
+
+    def __init__(self, scores: list[float]) -> None:
+        self.scores = list(scores)
+        self.calls = 0
+
+    def __call__(self, model):
+        score = self.scores[min(self.calls, len(self.scores) - 1)]
+        self.calls += 1
+        return {"n": 4, "action_success": score, "sr": score / 2, "gc": 0.0, "ec": 0.0, "empty": 0.0, "invalid": 0.0}
+
+
+def test_a_few_steps_lower_the_loss(tiny, records, tmp_path):
+    spec = TrainSpec(max_steps=6, eval_every=100, patience=5, grad_accum=1, learning_rate=1e-3)
+    out = train_adapter(tiny, records, spec, work_dir=tmp_path / "work", evaluate=Scripted([0.0]), seed=0)
+    losses = [entry["loss"] for entry in out.losses]
+    assert out.steps == 6 and len(losses) == 6
+    assert losses[-1] < losses[0]
+    assert out.stopped == "max_steps" and out.trainable_params > 0
+
+
+def test_callback_logs_keeps_the_best_adapter_and_stops_on_patience(tiny, records, tmp_path):
+    logged: list[tuple[dict, int]] = []
+    spec = TrainSpec(max_steps=40, eval_every=2, patience=2, grad_accum=1, learning_rate=1e-3)
+    out = train_adapter(tiny, records, spec, work_dir=tmp_path / "work", evaluate=Scripted([0.1, 0.5, 0.4, 0.5]),
+                        seed=0, log_metrics=lambda metrics, step: logged.append((dict(metrics), step)))
+    # evaluations at steps 2, 4 (best), 6 and 8 (no gain twice: patience 2) -> stopped at step 8
+    assert out.stopped == "patience" and out.steps == 8
+    assert [e["step"] for e in out.curve] == [2, 4, 6, 8]
+    assert out.best_step == 4 and out.best_action_success == 0.5
+    best = tmp_path / "work" / "best"
+    assert best.is_symlink() and (best / "adapter_config.json").exists()
+    assert json.loads((tmp_path / "work" / "best.json").read_text()) == {"step": 4, "action_success": 0.5}
+    assert len([p for p in best.parent.glob("best.*") if p.is_dir()]) == 1     # older kept adapters are gone
+    dev_steps = [step for metrics, step in logged if "dev_action_success" in metrics]
+    assert dev_steps == [2, 4, 6, 8]
+    assert {step for metrics, step in logged if "loss" in metrics} == set(range(1, 9))
+    # the checkpoint of the last evaluation holds the callback's state: a rerun does not train again
+    assert (tmp_path / "work" / "checkpoint-8" / STATE_FILE).exists()
+    again = train_adapter(tiny, records, spec, work_dir=tmp_path / "work", evaluate=Scripted([1.0]), seed=0)
+    assert again.stopped == "patience" and again.steps == 8 and again.best_step == 4
+
+
+def test_the_kept_adapter_loads_for_planning(tiny, tiny_model_cfg, records, tmp_path):
+    from voiceplan.llm.models import load_model
+
+    spec = TrainSpec(max_steps=2, eval_every=2, patience=1, grad_accum=1)
+    train_adapter(tiny, records, spec, work_dir=tmp_path / "work", evaluate=Scripted([0.2]), seed=0)
+    loaded = load_model(tiny_model_cfg, adapter=Path(tmp_path / "work" / "best").resolve())
+    assert loaded.model is not None
+
+
+def test_budget_stops_training(tiny, records, tmp_path):
+    spec = TrainSpec(max_steps=500, eval_every=1000, patience=5, grad_accum=1, budget_minutes=1e-4)
+    out = train_adapter(tiny, records, spec, work_dir=tmp_path / "work", evaluate=Scripted([0.3]), seed=0)
+    assert out.stopped == "budget" and out.steps == 1 and [e["step"] for e in out.curve] == [1]
