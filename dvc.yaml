@@ -160,6 +160,17 @@ stages:
       - reports/metrics/asr.json:
           cache: false
 
+  prepare_model:
+    cmd: python stages/prepare_model.py --from-params
+    deps:
+      - stages/prepare_model.py
+      - src/voiceplan/pipeline/prepare_model.py
+      - src/voiceplan/llm/models.py
+    params:
+      - model
+    outs:
+      - models/${model.name}
+
   # LoRA fine-tuning with early stopping on dev action success. Checkpoints go to ${train.work_dir}
   # (outside the outs, which DVC deletes before running the stage), so a killed run resumes there.
   train:

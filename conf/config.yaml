@@ -7,6 +7,8 @@ defaults:
   - noise: default
   - model: smollm2
   - adaptation: lora_gcd
+  - prompt: paper                    # the paper's Fig. 2 prompt | compact (a shorter map)
+  - decoding: default                # how the LLM planner decodes (batching, prefix cache, grammar bounds)
   - train: default
   - eval: default
   - _self_

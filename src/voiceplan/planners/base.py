@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import importlib
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
@@ -15,6 +16,7 @@ class PlanResult:
 
     actions: list[Action] = field(default_factory=list)
     reason: str | None = None
+    invalid: bool = False   # the planner's output was not a plan (e.g. "unparseable: ..."); scored as invalid
 
     @property
     def plan(self) -> Plan:
@@ -24,6 +26,8 @@ class PlanResult:
         rec: dict[str, Any] = {"id": example_id, "actions": [a.to_dict() for a in self.actions]}
         if not self.actions:
             rec["reason"] = self.reason or "no plan"
+        elif self.reason:  # a plan with a remark, e.g. that overlong input was cut
+            rec["reason"] = self.reason
         return rec
 
 
@@ -34,10 +38,27 @@ class Planner(Protocol):
         """Plan for the likeliest-first `hypotheses` of one command, given the robot's semantic map."""
         ...
 
+    def plan_batch(self, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]) -> list[PlanResult]:
+        """Plan many commands at once, (hypotheses, semantic map) each, results in input order; a planner
+        that gains nothing from batching uses `plan_each`."""
+        ...
+
+
+def plan_each(planner: Planner, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]) -> list[PlanResult]:
+    """The plain batch: one `plan` call per item (the rule planner's plan_batch)."""
+    return [planner.plan(list(hyps), dict(smap) if smap is not None else None) for hyps, smap in items]
+
+
+def plan_many(planner: Planner, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]) -> list[PlanResult]:
+    """`planner.plan_batch` where the planner has one, else one `plan` per item."""
+    batch = getattr(planner, "plan_batch", None)
+    return batch(items) if callable(batch) else plan_each(planner, items)
+
 
 # planner name -> "module:factory"; a factory takes (arena, **options)
 PLANNERS: dict[str, str] = {
     "rule": "voiceplan.planners.rule:RulePlanner",
+    "llm": "voiceplan.planners.llm:llm_planner",
 }
 
 

@@ -2,11 +2,12 @@
 from __future__ import annotations
 
 from collections import OrderedDict
+from collections.abc import Mapping, Sequence
 from typing import Any
 
 from voiceplan.arenas.model import Arena
 from voiceplan.commands.vocabulary import vocabulary
-from voiceplan.planners.base import PlanResult
+from voiceplan.planners.base import PlanResult, plan_each
 from voiceplan.planners.rule.lexicon import Lexicon, build_lexicon
 from voiceplan.planners.rule.mapview import MapError, MapView, read_map
 from voiceplan.planners.rule.parser import Frame, Parser, Unparsed, default_grammar, grammar_spec
@@ -59,6 +60,10 @@ class RulePlanner:
         if len(reasons) == 1:
             return PlanResult(reason=reasons[0])
         return PlanResult(reason="; ".join(f"hypothesis {i}: {r}" for i, r in enumerate(reasons, 1)))
+
+    def plan_batch(self, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]) -> list[PlanResult]:
+        """One parse per command: batching gains a parser nothing."""
+        return plan_each(self, items)
 
     def frame(self, text: str, semantic_map: dict[str, Any] | None = None) -> dict[str, Any] | None:
         """The task frame the plan of `text` comes from (None when there is no plan): for inspection."""

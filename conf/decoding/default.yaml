@@ -1,0 +1,10 @@
+# How the LLM planner decodes (voiceplan.planners.llm), for plan_eval, the training callback and the CLI alike.
+dtype: auto             # auto: bf16 where the hardware has fast bf16 (checked at run time), else fp32
+batch_size: 16          # prompts per forward pass, sorted by length so padding stays small
+max_new_tokens: 192     # the longest ground-truth plan is 137 SmolLM2 tokens
+prefix_cache: true      # the prompt's shared start (system text) is read once; its KV cache is reused
+fast_forward: false     # batch 1: feed the tokens the grammar forces in one pass (README: measured gain)
+grammar:                # bounds of the per-arena plan grammar (voiceplan.llm.grammar)
+  text_max_chars: 80    # `text` (ground truth: at most 33)
+  info_max_chars: 40    # `object_info`, `person_info` (ground truth: at most 23)
+  max_actions: 24       # ground truth: at most 15

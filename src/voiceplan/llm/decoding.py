@@ -1,0 +1,199 @@
+"""Batched greedy generation with a shared prompt prefix computed once.
+
+Why our own loop rather than `model.generate`: every prompt of an arena starts with the same system text
+(about 370 of 860 tokens with SmolLM2), and on a CPU reading the prompt dominates planning. The prefix's KV
+cache is computed once (batch 1), kept, and copied to each batch; each prompt's own part goes after it with
+its padding *between* the prefix and the suffix, masked out, and explicit position ids, so every row sees
+exactly the positions it would see alone. Decoding is greedy, stops a row at the end of its plan (the
+template's end-of-turn / eos) and the batch when every row has stopped. A grammar (an outlines logits
+processor) masks the logits before the argmax.
+"""
+from __future__ import annotations
+
+import copy
+import time
+from collections import OrderedDict
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from typing import Any
+
+import torch
+
+
+@dataclass
+class Generation:
+    """One row's answer: the new token ids (stop token excluded), their text, and whether it stopped."""
+
+    token_ids: list[int]
+    text: str
+    stopped: bool
+
+
+@dataclass
+class Timings:
+    """Where a batch's time went (for the benchmark)."""
+
+    prefill_s: float = 0.0
+    decode_s: float = 0.0
+    grammar_s: float = 0.0
+    prefill_tokens: int = 0
+    decode_tokens: int = 0
+    decode_steps: int = 0
+    prefix_reused: int = 0   # prompt tokens served from the prefix cache
+
+    def add(self, other: "Timings") -> None:
+        for name in self.__dataclass_fields__:
+            setattr(self, name, getattr(self, name) + getattr(other, name))
+
+
+def common_prefix(rows: Sequence[Sequence[int]]) -> int:
+    """Length of the longest token prefix all rows share."""
+    if not rows:
+        return 0
+    first = rows[0]
+    n = min(len(r) for r in rows)
+    for i in range(n):
+        t = first[i]
+        if any(r[i] != t for r in rows):
+            return i
+    return n
+
+
+@dataclass
+class Decoder:
+    """Greedy batched decoding for one loaded model (see the module doc)."""
+
+    model: Any
+    tokenizer: Any
+    stop_ids: frozenset[int]
+    max_new_tokens: int = 192
+    prefix_cache: bool = True
+    fast_forward: bool = False           # feed grammar-forced tokens in one pass (batch 1: the robot's path)
+    min_prefix: int = 16                 # shorter shared prefixes are not worth a cache
+    _prefixes: "OrderedDict[tuple[int, ...], Any]" = field(default_factory=OrderedDict, repr=False)
+    timings: Timings = field(default_factory=Timings, repr=False)
+
+    @property
+    def device(self) -> torch.device:
+        return next(self.model.parameters()).device
+
+    def _forward(self, ids: torch.Tensor, mask: torch.Tensor, positions: torch.Tensor, cache: Any) -> Any:
+        return self.model(input_ids=ids, attention_mask=mask, position_ids=positions, cache=cache,
+                          use_cache=True, logits_to_keep=1)
+
+    def _prefix_kv(self, prefix: tuple[int, ...]) -> Any:
+        """The KV cache of `prefix` at batch 1, computed once and kept (a few per decoder)."""
+        if prefix in self._prefixes:
+            self._prefixes.move_to_end(prefix)
+            return self._prefixes[prefix]
+        from transformers import DynamicCache
+
+        ids = torch.tensor([prefix], device=self.device)
+        cache = DynamicCache(config=self.model.config)
+        self.model(input_ids=ids, cache=cache, use_cache=True, logits_to_keep=1)
+        self._prefixes[prefix] = cache
+        while len(self._prefixes) > 4:
+            self._prefixes.popitem(last=False)
+        return cache
+
+    @torch.inference_mode()
+    def generate(self, prompts: Sequence[Sequence[int]], grammar: Any = None,
+                 shared_prefix: Sequence[int] | None = None) -> list[Generation]:
+        """Greedy answers to `prompts` (token ids), as one batch. The prefix reused is the longer of
+        `shared_prefix` (when every prompt starts with it) and what all prompts of the batch share.
+        `grammar` (voiceplan.llm.grammar.Grammar) constrains every row; rows leave the batch when done."""
+        from transformers import DynamicCache
+
+        start = time.perf_counter()
+        b = len(prompts)
+        p = self._prefix_length(prompts, shared_prefix)
+        pad = self.tokenizer.pad_token_id if self.tokenizer.pad_token_id is not None else min(self.stop_ids)
+        suffixes = [list(x[p:]) for x in prompts]
+        width = max(len(s) for s in suffixes)
+        ids = torch.full((b, width), pad, dtype=torch.long)
+        mask = torch.zeros((b, p + width), dtype=torch.long)
+        mask[:, :p] = 1
+        positions = torch.ones((b, width), dtype=torch.long)
+        for i, s in enumerate(suffixes):
+            ids[i, width - len(s):] = torch.tensor(s)
+            mask[i, p + width - len(s):] = 1
+            positions[i, width - len(s):] = torch.arange(p, p + len(s))
+        dev = self.device
+        ids, mask, positions = ids.to(dev), mask.to(dev), positions.to(dev)
+        if p:
+            cache = copy.deepcopy(self._prefix_kv(tuple(prompts[0][:p])))
+            if b > 1:
+                cache.batch_repeat_interleave(b)
+        else:
+            cache = DynamicCache(config=self.model.config)
+        logits = self._forward(ids, mask, positions, cache).logits[:, -1, :].float()
+        t = Timings(prefill_tokens=sum(len(s) for s in suffixes), prefix_reused=p * b)
+        t.prefill_s = time.perf_counter() - start
+
+        decode_start = time.perf_counter()
+        constraint = grammar.start(b) if grammar is not None else None
+        alive = list(range(b))                   # batch position -> row
+        last_pos = positions[:, -1]
+        generated: list[list[int]] = [[] for _ in range(b)]
+        stopped = [False] * b
+        for step in range(self.max_new_tokens):
+            if constraint is not None:
+                g = time.perf_counter()
+                constraint.mask(logits, alive)
+                t.grammar_s += time.perf_counter() - g
+            chosen = logits.argmax(dim=-1).tolist()
+            feed: list[list[int]] = []
+            keep: list[int] = []
+            for k, (row, tok) in enumerate(zip(alive, chosen)):
+                if tok in self.stop_ids:
+                    stopped[row] = True
+                    continue
+                generated[row].append(tok)
+                tokens = [tok]
+                if constraint is not None:
+                    g = time.perf_counter()
+                    more = constraint.consume(row, tok)
+                    if more and self.fast_forward and len(alive) == 1:
+                        forced = constraint.forced(row)
+                        for f in forced:
+                            more = constraint.consume(row, f)
+                        generated[row].extend(forced)
+                        tokens.extend(forced)
+                    t.grammar_s += time.perf_counter() - g
+                    if not more:            # the plan is complete: nothing but the end may follow
+                        stopped[row] = True
+                        continue
+                keep.append(k)
+                feed.append(tokens)
+            t.decode_tokens += sum(len(f) for f in feed) + sum(1 for row in alive if stopped[row])
+            if not keep or step == self.max_new_tokens - 1:
+                break
+            if len(keep) < len(alive):          # finished rows leave the batch (and its KV cache)
+                index = torch.tensor(keep, device=dev)
+                cache.batch_select_indices(index)
+                mask, last_pos = mask[index], last_pos[index]
+                alive = [alive[k] for k in keep]
+            n = max(len(f) for f in feed)        # > 1 only for a fast-forwarded single row
+            step_ids = torch.tensor(feed, device=dev)
+            mask = torch.cat([mask, torch.ones((len(alive), n), dtype=mask.dtype, device=dev)], dim=1)
+            step_pos = last_pos[:, None] + torch.arange(1, n + 1, device=dev)
+            last_pos = step_pos[:, -1]
+            logits = self._forward(step_ids, mask, step_pos, cache).logits[:, -1, :].float()
+            t.decode_steps += 1
+        t.decode_s = time.perf_counter() - decode_start
+        self.timings.add(t)
+        return [Generation(row, self.tokenizer.decode(row, skip_special_tokens=True), stopped[i])
+                for i, row in enumerate(generated)]
+
+    def _prefix_length(self, prompts: Sequence[Sequence[int]], shared_prefix: Sequence[int] | None) -> int:
+        if not self.prefix_cache:
+            return 0
+        shared = 0
+        if shared_prefix and common_prefix([list(shared_prefix), *prompts]) == len(shared_prefix):
+            shared = len(shared_prefix)          # the planner's own prefix: its cache is kept across batches
+        if len(prompts) > 1:
+            batch_shared = common_prefix(prompts)  # e.g. one arena map for all: worth its own cache
+            if batch_shared - shared >= 64:
+                shared = batch_shared
+        p = min(shared, min(len(x) for x in prompts) - 1)  # each row keeps >= 1 token of its own
+        return p if p >= self.min_prefix else 0

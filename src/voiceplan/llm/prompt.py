@@ -1,0 +1,134 @@
+"""The planner's prompt (the paper's Fig. 2) and the target text, rendered with the model's own chat template.
+
+One function renders the prompt for training and for planning, so the model is asked at inference exactly as
+it was taught. Layout: a system message (the robot's role, the executor's actions and fields, the answer
+rules), then the user message (the semantic map, then the numbered hypotheses). What every command of an
+arena shares comes first, so its KV cache can be computed once (voiceplan.llm.decoding).
+
+Input is bounded before it reaches the model: at most `max_hypotheses` hypotheses of at most
+`max_hypothesis_chars` characters each, on one line, with the tokenizer's special tokens (`<|im_end|>`, ...)
+defused, so a transcript can neither blow the context nor forge a chat turn.
+"""
+from __future__ import annotations
+
+import json
+import re
+from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from voiceplan.plans.schema import FIELD_RULES, FIELDS, Plan
+
+_SPACE = re.compile(r"\s+")
+
+
+def actions_text() -> str:
+    """One line per executor action, fields in message order, optional ones marked `?`
+    (from voiceplan.plans.schema.FIELD_RULES, the table docs/actions.md lists)."""
+    lines = []
+    for name, (required, optional) in FIELD_RULES.items():
+        fields = [f if f in required else f"{f}?" for f in FIELDS if f in required or f in optional]
+        lines.append(f"- {name}({', '.join(fields)})")
+    return "\n".join(lines)
+
+
+def system_text(prompt_cfg: Mapping[str, Any]) -> str:
+    return str(prompt_cfg["system"]).format(robot_name=prompt_cfg.get("robot_name", "Bob"), actions=actions_text())
+
+
+def map_text(semantic_map: Mapping[str, Any] | None, fmt: str = "json") -> str:
+    """The semantic map: compact JSON (Fig. 2), or `compact`, one line per room:
+    `kitchen: kitchen table ~1.98 [wine bottle], fridge ~2.1 []; locations: kitchen door ~4.2`."""
+    if semantic_map is None:
+        return "(nothing known)"
+    if fmt == "json":
+        return json.dumps(semantic_map, ensure_ascii=False, separators=(",", ":"))
+    if fmt != "compact":
+        raise ValueError(f"unknown map_format {fmt!r}; use json or compact")
+    lines = []
+    for room in semantic_map.get("rooms", []):
+        surfaces = ", ".join(f"{s['name']} ~{s['distance']:g} [{', '.join(s.get('contains_objects', []))}]"
+                             for s in room.get("contains_surfaces", []))
+        places = ", ".join(f"{loc['name']} ~{loc['distance']:g}"
+                           + (f" [{', '.join(loc['contains_objects'])}]" if loc.get("contains_objects") else "")
+                           for loc in room.get("contains_locations", []))
+        parts = [surfaces] if surfaces else []
+        if places:
+            parts.append(f"locations: {places}")
+        lines.append(f"{room['name']}: {'; '.join(parts)}")
+    return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class Bounded:
+    """Hypotheses as the model sees them, and what was cut (None when nothing was)."""
+
+    hypotheses: list[str]
+    note: str | None
+
+
+def bound_hypotheses(hypotheses: Sequence[str], prompt_cfg: Mapping[str, Any]) -> Bounded:
+    """At most `max_hypotheses`, each on one line and at most `max_hypothesis_chars` long (cut at a word)."""
+    limit_n = int(prompt_cfg.get("max_hypotheses", 4))
+    limit_chars = int(prompt_cfg.get("max_hypothesis_chars", 300))
+    notes = []
+    hyps = [_SPACE.sub(" ", str(h)).strip() for h in hypotheses]
+    if len(hyps) > limit_n:
+        notes.append(f"kept the first {limit_n} of {len(hyps)} hypotheses")
+        hyps = hyps[:limit_n]
+    cut = 0
+    for i, h in enumerate(hyps):
+        if len(h) > limit_chars:
+            head = h[:limit_chars]
+            hyps[i] = head.rsplit(" ", 1)[0] if " " in head[limit_chars // 2:] else head
+            cut += 1
+    if cut:
+        notes.append(f"truncated {cut} hypothes{'is' if cut == 1 else 'es'} to {limit_chars} characters")
+    return Bounded(hyps, "; ".join(notes) or None)
+
+
+def _defuse(text: str, tokenizer: Any) -> str:
+    """Break up special-token strings so user text is never read as a chat-control token."""
+    for token in getattr(tokenizer, "all_special_tokens", []):
+        if len(token) > 1 and token in text:
+            text = text.replace(token, f"{token[0]} {token[1:]}")
+    return text
+
+
+def messages(hypotheses: Sequence[str], semantic_map: Mapping[str, Any] | None,
+             prompt_cfg: Mapping[str, Any], tokenizer: Any = None) -> list[dict[str, str]]:
+    hyps = bound_hypotheses(hypotheses, prompt_cfg).hypotheses or [""]
+    numbered = "\n".join(f"{i}. {_defuse(h, tokenizer)}" for i, h in enumerate(hyps))
+    user = (f"{prompt_cfg['environment']}\n{map_text(semantic_map, prompt_cfg.get('map_format', 'json'))}\n"
+            f"{prompt_cfg['hypotheses']}\n{numbered}")
+    return [{"role": "system", "content": system_text(prompt_cfg)}, {"role": "user", "content": user}]
+
+
+def render_prompt(tokenizer: Any, hypotheses: list[str], semantic_map: Mapping[str, Any] | None,
+                  prompt_cfg: Mapping[str, Any]) -> str:
+    """The chat-templated prompt, ending where the assistant's answer starts (add_generation_prompt=True)."""
+    return tokenizer.apply_chat_template(messages(hypotheses, semantic_map, prompt_cfg, tokenizer),
+                                         tokenize=False, add_generation_prompt=True)
+
+
+def plan_text(plan: Plan) -> str:
+    """A plan as the model writes it: compact JSON (no spaces: fewest tokens; the grammar emits the same)."""
+    return json.dumps(plan.to_dict(), ensure_ascii=False, separators=(",", ":"))
+
+
+_MARK = "\x00PLAN\x00"
+
+
+def end_of_turn(tokenizer: Any) -> str:
+    """What the chat template writes after an assistant message (ChatML: `<|im_end|>`), trailing space cut."""
+    chat = [{"role": "user", "content": "x"}]
+    prompt = tokenizer.apply_chat_template(chat, tokenize=False, add_generation_prompt=True)
+    full = tokenizer.apply_chat_template(chat + [{"role": "assistant", "content": _MARK}], tokenize=False)
+    if not full.startswith(prompt) or _MARK not in full:
+        return str(tokenizer.eos_token)
+    return full[len(prompt):].split(_MARK, 1)[1].rstrip() or str(tokenizer.eos_token)
+
+
+def render_completion(plan: Plan, tokenizer: Any) -> str:
+    """The target text: the compact plan JSON and the template's end-of-turn."""
+    return plan_text(plan) + end_of_turn(tokenizer)

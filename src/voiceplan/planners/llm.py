@@ -1,0 +1,161 @@
+"""LLMPlanner: the `llm` entry of voiceplan.planners (hypotheses + semantic map -> the model's JSON plan).
+
+The prompt is the paper's (voiceplan.llm.prompt); with `gcd` the answer is constrained to the arena's plan
+grammar (voiceplan.llm.grammar), so it always parses and names only known things; without it, an answer
+that is not a plan becomes the empty plan with reason "unparseable: ..." and is scored `invalid`.
+Commands are planned in batches sorted by prompt length, the shared prompt start read once
+(voiceplan.llm.decoding).
+"""
+from __future__ import annotations
+
+from collections.abc import Mapping, Sequence
+from pathlib import Path
+from typing import Any
+
+from voiceplan.arenas.model import Arena
+from voiceplan.llm.decoding import Decoder, common_prefix
+from voiceplan.llm.models import LoadedModel
+from voiceplan.llm.prompt import bound_hypotheses, end_of_turn, render_prompt
+from voiceplan.planners.base import PlanResult
+from voiceplan.plans.parse import PlanError, parse_plan
+
+EMPTY_ANSWER = "the model answered with the empty plan: please repeat the command"
+
+
+class LLMPlanner:
+    """Implements voiceplan.planners.base.Planner with a (possibly LoRA-adapted) causal LM."""
+
+    name = "llm"
+
+    def __init__(self, arena: Arena | None, *, loaded: LoadedModel, gcd: bool, prompt_cfg: Mapping[str, Any],
+                 max_new_tokens: int = 192, batch_size: int = 16, prefix_cache: bool = True,
+                 fast_forward: bool = False, grammar: Mapping[str, Any] | None = None) -> None:
+        self.arena = arena
+        self.loaded = loaded
+        self.gcd = gcd
+        self.prompt_cfg = dict(prompt_cfg)
+        self.batch_size = max(1, int(batch_size))
+        tok = loaded.tokenizer
+        self.decoder = Decoder(loaded.model, tok, stop_ids=stop_ids(tok), max_new_tokens=int(max_new_tokens),
+                               prefix_cache=prefix_cache, fast_forward=fast_forward)
+        self.grammar = None
+        if gcd:
+            from voiceplan.llm.grammar import grammar_for
+
+            self.grammar = grammar_for(arena, loaded.model, tok, grammar)
+        self.shared_prefix = shared_prompt_prefix(tok, self.prompt_cfg)
+
+    def prompt_ids(self, hypotheses: list[str], semantic_map: Mapping[str, Any] | None) -> list[int]:
+        text = render_prompt(self.loaded.tokenizer, hypotheses, semantic_map, self.prompt_cfg)
+        return self.loaded.tokenizer(text, add_special_tokens=False)["input_ids"]
+
+    def plan(self, hypotheses: list[str], semantic_map: Mapping[str, Any] | None = None) -> PlanResult:
+        return self.plan_batch([(hypotheses, semantic_map)])[0]
+
+    def plan_batch(self, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]) -> list[PlanResult]:
+        """Plans in input order; batches are formed longest prompt first so rows of a batch pad little."""
+        notes, prompts = [], []
+        for hypotheses, semantic_map in items:
+            hyps = [hypotheses] if isinstance(hypotheses, str) else list(hypotheses or [])
+            notes.append(bound_hypotheses(hyps, self.prompt_cfg).note)
+            prompts.append(self.prompt_ids(hyps, semantic_map))
+        order = sorted(range(len(prompts)), key=lambda i: -len(prompts[i]))
+        results: list[PlanResult | None] = [None] * len(prompts)
+        for start in range(0, len(order), self.batch_size):
+            chunk = order[start:start + self.batch_size]
+            answers = self.decoder.generate([prompts[i] for i in chunk], self.grammar, self.shared_prefix)
+            for i, answer in zip(chunk, answers):
+                results[i] = self._result(answer.text, answer.stopped, notes[i])
+        return [r for r in results if r is not None]
+
+    def _result(self, text: str, stopped: bool, note: str | None) -> PlanResult:
+        try:
+            plan = parse_plan(text.strip())
+        except PlanError as exc:
+            why = str(exc) if stopped else f"no end of plan within {self.decoder.max_new_tokens} tokens ({exc})"
+            return PlanResult(reason=_with_note(f"unparseable: {why}", note), invalid=True)
+        if plan.is_empty:
+            return PlanResult(reason=_with_note(EMPTY_ANSWER, note))
+        return PlanResult(actions=list(plan.actions), reason=note)
+
+
+def _with_note(reason: str, note: str | None) -> str:
+    return f"{reason} (input cut: {note})" if note else reason
+
+
+def stop_ids(tokenizer: Any) -> frozenset[int]:
+    """Where a plan ends: the chat template's end-of-turn token and the tokenizer's eos."""
+    ids = set(tokenizer(end_of_turn(tokenizer), add_special_tokens=False)["input_ids"][:1])
+    if tokenizer.eos_token_id is not None:
+        ids.add(int(tokenizer.eos_token_id))
+    return frozenset(ids)
+
+
+def shared_prompt_prefix(tokenizer: Any, prompt_cfg: Mapping[str, Any]) -> list[int]:
+    """The token prefix every prompt shares (the system text and the start of the user turn), found by
+    rendering two unlike prompts: it follows the chat template, whatever the model."""
+    a = render_prompt(tokenizer, ["a"], {"rooms": []}, prompt_cfg)
+    b = render_prompt(tokenizer, ["zz yy"], None, prompt_cfg)
+    ids_a = tokenizer(a, add_special_tokens=False)["input_ids"]
+    ids_b = tokenizer(b, add_special_tokens=False)["input_ids"]
+    return ids_a[:common_prefix([ids_a, ids_b])]
+
+
+# --- the `llm` factory: a planner from the pipeline's configuration -------------------------------------
+
+def pipeline_config() -> Any:
+    """The pipeline's configuration: params.yaml beside conf/ (what DVC ran), else conf/ composed."""
+    from omegaconf import OmegaConf
+
+    from voiceplan.arenas.model import conf_dir
+
+    params = conf_dir().parent / "params.yaml"
+    if params.is_file():
+        return OmegaConf.load(params)
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(conf_dir()), version_base=None):
+        return compose("config")
+
+
+def _conf_group(group: str, name: str) -> dict[str, Any]:
+    import yaml
+
+    from voiceplan.arenas.model import conf_dir
+
+    path = conf_dir() / group / f"{name}.yaml"
+    if not path.is_file():
+        known = sorted(p.stem for p in (conf_dir() / group).glob("*.yaml"))
+        raise ValueError(f"unknown {group} {name!r}; known: {', '.join(known)}")
+    return yaml.safe_load(path.read_text(encoding="utf-8"))
+
+
+def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter: str | Path | None = None,
+                adaptation: str | None = None, cfg: Any = None, **overrides: Any) -> LLMPlanner:
+    """An LLMPlanner as the pipeline would build it: the prepared default model (models/<model.name>), the
+    trained adapter when the adaptation uses LoRA (train.out_dir), GCD when it uses GCD. `model` (a prepared
+    checkpoint folder) and `adapter` override those; a missing one raises ModelUnavailable naming its stage."""
+    from omegaconf import OmegaConf
+
+    from voiceplan.llm.models import load_model
+
+    cfg = cfg if cfg is not None else pipeline_config()
+    adapt = _conf_group("adaptation", adaptation) if adaptation else OmegaConf.to_container(cfg.adaptation,
+                                                                                           resolve=True)
+    model_cfg = OmegaConf.to_container(cfg.model, resolve=True)
+    if model is not None:
+        model_cfg = {"name": Path(model).name, "source": str(model), "load_in_4bit": False}
+    if adapter is None and adapt.get("lora"):
+        adapter = OmegaConf.select(cfg, "train.out_dir") or f"models/{model_cfg['name']}-lora"
+    decoding = OmegaConf.to_container(cfg.decoding, resolve=True) if "decoding" in cfg else {}
+    decoding.update(overrides)
+    loaded = load_model(model_cfg, adapter=adapter, dtype=str(decoding.get("dtype", "auto")))
+    return LLMPlanner(arena, loaded=loaded, gcd=bool(adapt.get("gcd")),
+                      prompt_cfg=OmegaConf.to_container(cfg.prompt, resolve=True),
+                      max_new_tokens=int(decoding.get("max_new_tokens", 192)),
+                      batch_size=int(decoding.get("batch_size", 16)),
+                      prefix_cache=bool(decoding.get("prefix_cache", True)),
+                      fast_forward=bool(decoding.get("fast_forward", False)),
+                      grammar=decoding.get("grammar"))
