@@ -910,8 +910,8 @@ prompt:
     operator or a variable; output names a new variable (obj1, person1, count1, info1,
     ...); text may mention a variable as {{info1}}.
 
-    Answer with the JSON plan {{"actions": [...]}} and nothing else. Answer with an
-    empty plan {{"actions": []}} when the command cannot be understood.'
+    Answer with the JSON plan {{"actions":[...]}} and nothing else. Answer with an
+    empty plan {{"actions":[]}} when the command cannot be understood.'
   environment: 'The following json represents the information you know about the environment:'
   hypotheses: 'The instruction hypotheses are:'
 decoding:
@@ -952,7 +952,6 @@ train:
   dev:
     per_split: 12
     seed: 0
-  dev_batch_size: 16
   work_dir: checkpoints/smollm2-135m-lora
   out_dir: models/smollm2-135m-lora
   save_total_limit: 2
@@ -974,8 +973,6 @@ eval:
       alfred_train: 20
       alfred_valid_seen: 40
       alfred_valid_unseen: 40
-    batch_size: 16
-    dtype: auto
     plans_dir: data/plans
 seed: 0
 paths:

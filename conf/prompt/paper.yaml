@@ -13,6 +13,6 @@ system: |-
   {actions}
   count and describe take either object (with object_info) or person (with person_info).
   Fields: destination is a room, a location or operator; object is an object name, a category, the word object or a variable; person is a name, the word person, operator or a variable; output names a new variable (obj1, person1, count1, info1, ...); text may mention a variable as {{info1}}.
-  Answer with the JSON plan {{"actions": [...]}} and nothing else. Answer with an empty plan {{"actions": []}} when the command cannot be understood.
+  Answer with the JSON plan {{"actions":[...]}} and nothing else. Answer with an empty plan {{"actions":[]}} when the command cannot be understood.
 environment: "The following json represents the information you know about the environment:"
 hypotheses: "The instruction hypotheses are:"

@@ -1,0 +1,109 @@
+"""Model loading: the number format chosen at run time (both paths), and one clear line for what is missing."""
+from __future__ import annotations
+
+import pytest
+import torch
+
+from voiceplan.llm import models
+from voiceplan.llm.models import ModelUnavailable, load_model, pick_dtype
+
+
+@pytest.fixture()
+def fresh_detection():
+    models.bf16_supported.cache_clear()
+    yield
+    models.bf16_supported.cache_clear()
+
+
+def test_auto_picks_bf16_where_the_cpu_has_fast_bf16(monkeypatch, fresh_detection):
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    monkeypatch.setattr(models, "cpu_has_bf16_units", lambda: True)
+    monkeypatch.setattr(models, "bf16_matmul_pays", lambda: True)
+    assert pick_dtype("auto") is torch.bfloat16
+
+
+@pytest.mark.parametrize("units,pays", [(False, True), (True, False)])
+def test_auto_falls_back_to_fp32(monkeypatch, fresh_detection, units, pays):
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    monkeypatch.setattr(models, "cpu_has_bf16_units", lambda: units)
+    monkeypatch.setattr(models, "bf16_matmul_pays", lambda: pays)
+    assert pick_dtype("auto") is torch.float32
+
+
+def test_explicit_dtypes_and_a_bad_one():
+    assert pick_dtype("fp32") is torch.float32 and pick_dtype("bf16") is torch.bfloat16
+    with pytest.raises(ValueError, match="unknown dtype"):
+        pick_dtype("int3")
+
+
+@pytest.mark.parametrize("dtype", ["fp32", "bf16"])
+def test_the_model_runs_in_both_formats(tiny_cfg, dtype):
+    loaded = load_model(tiny_cfg, dtype=dtype)
+    assert loaded.dtype is pick_dtype(dtype) and next(loaded.model.parameters()).dtype is loaded.dtype
+    ids = loaded.tokenizer("go to the kitchen", return_tensors="pt")["input_ids"]
+    with torch.inference_mode():
+        logits = loaded.model(input_ids=ids).logits
+    assert logits.shape[-1] == len(loaded.tokenizer) and torch.isfinite(logits.float()).all()
+
+
+def one_line(exc: pytest.ExceptionInfo) -> str:
+    text = str(exc.value)
+    assert "\n" not in text
+    return text
+
+
+def test_missing_checkpoint_names_the_stage(tiny_cfg, tmp_path):
+    with pytest.raises(ModelUnavailable) as exc:
+        load_model({**tiny_cfg, "checkpoint": str(tmp_path / "nowhere")})
+    assert "dvc repro prepare_model" in one_line(exc)
+
+
+def test_missing_adapter_names_the_stage(tiny_cfg, tmp_path):
+    with pytest.raises(ModelUnavailable) as exc:
+        load_model(tiny_cfg, adapter=tmp_path / "no-adapter")
+    assert "dvc repro train" in one_line(exc)
+
+
+def test_4bit_model_without_cuda_says_so_before_any_work(monkeypatch):
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
+    phi3 = {"name": "phi-3-mini-4k-instruct", "source": "microsoft/Phi-3-mini-4k-instruct", "load_in_4bit": True}
+    with pytest.raises(ModelUnavailable) as exc:
+        load_model(phi3)
+    assert "CUDA" in one_line(exc)
+
+
+def test_missing_weights_say_so(monkeypatch, tmp_path):
+    monkeypatch.setattr(torch.cuda, "is_available", lambda: True)
+    with pytest.raises(ModelUnavailable) as exc:
+        load_model({"name": "phi", "source": "nobody/no-such-model", "load_in_4bit": True})
+    assert "not found" in one_line(exc)
+    with pytest.raises(ModelUnavailable):
+        load_model({"name": "phi", "source": str(tmp_path / "missing-dir"), "load_in_4bit": False})
+
+
+def test_packaged_gguf_is_hash_checked(tiny_cfg):
+    path, digest = models.verified_file(tiny_cfg["tokenizer"], tiny_cfg["sha256"])
+    assert path.suffix == ".gguf" and digest == tiny_cfg["sha256"]
+    with pytest.raises(ModelUnavailable, match="sha256 mismatch"):
+        models.verified_file(tiny_cfg["tokenizer"], "0" * 64)
+
+
+def test_missing_package_says_how_to_install():
+    with pytest.raises(ModelUnavailable, match="make setup"):
+        models.package_file("package:no_such_wheel_pkg/model.gguf")
+
+
+def test_prepared_checkpoint_is_plain_and_seeded(tiny_cfg, tmp_path):
+    import json
+
+    from voiceplan.llm.models import build_checkpoint
+
+    manifest = build_checkpoint(tiny_cfg, tmp_path / "again")
+    assert (tmp_path / "again" / "model.safetensors").is_file()
+    assert json.loads((tmp_path / "again" / "config.json").read_text()).get("quantization_config") is None
+    assert manifest["parameters"] < 10_000_000
+    from safetensors.torch import load_file
+
+    a = load_file(tmp_path / "again" / "model.safetensors")
+    b = load_file(f"{tiny_cfg['checkpoint']}/model.safetensors")
+    assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
