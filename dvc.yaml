@@ -192,6 +192,7 @@ stages:
       - model
       - adaptation
       - prompt
+      - decoding
       - train
     outs:
       - ${train.out_dir}
@@ -222,6 +223,7 @@ stages:
       - model
       - adaptation
       - prompt
+      - decoding
       - train.out_dir
       - eval.splits
       - eval.llm

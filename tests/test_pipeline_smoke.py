@@ -80,3 +80,28 @@ def test_smoke_runs_are_tracked(smoke_repo):
     assert runs and runs[0].data.tags["dvc_experiment"] == "workspace"
     assert "git_revision" in runs[0].data.tags
     assert runs[0].data.metrics["gpsr_train.kept"] > 0
+
+
+def test_smoke_repro_prepares_trains_and_evaluates_the_llm(smoke_repo):
+    import json
+
+    repo, _ = smoke_repo
+    params = yaml.safe_load((repo / "params.yaml").read_text())
+    locked = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
+    assert {"prepare_model", "train", "plan_eval"} <= set(locked)
+    train = json.loads((repo / "reports/metrics/train.json").read_text())
+    assert train["trained"] and train["steps"] == params["train"]["max_steps"] and train["evaluations"] >= 1
+    assert 0.0 <= train["best_dev_action_success"] <= 1.0
+    adapter = repo / params["train"]["out_dir"]
+    assert (adapter / "adapter_config.json").exists()
+    assert json.loads((adapter / "training.json").read_text())["curve"]
+    assert (repo / "reports/figures/train_curve.png").stat().st_size > 0
+    assert (repo / params["train"]["work_dir"]).is_dir()          # resumable state, outside the DVC outs
+    llm = json.loads((repo / "reports/metrics/llm.json").read_text())
+    assert set(llm) == set(params["eval"]["splits"])
+    sizes = params["profile"]["sizes"]["llm_eval"]
+    for split, metrics in llm.items():
+        assert metrics["n"] == sizes[split]
+        assert {"sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_empty", "by_task_type"} <= set(metrics)
+        plans = (repo / params["eval"]["llm"]["plans_dir"] / f"{split}.jsonl").read_text().splitlines()
+        assert len(plans) == sizes[split]

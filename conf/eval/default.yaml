@@ -3,6 +3,4 @@ splits: [gpsr_train, egpsr_train, gpsr2024_seen, gpsr2024_unseen, alfred_train, 
 # stage plan_eval: the trained default model (model + adaptation) on every split's clean commands
 llm:
   sample: ${profile.sizes.llm_eval}   # split -> sample size (seeded); a split not named, or null: all
-  batch_size: 16                      # LLMPlanner batch
-  dtype: auto                         # compute dtype (voiceplan.llm.models.pick_dtype)
   plans_dir: ${paths.data}/plans

@@ -13,13 +13,13 @@ profile:
     catastrophic_train: 6
     spoken_per_split: 2
     llm_eval:               # plan_eval sample per split (null or absent: all)
-      gpsr_train: 3
-      egpsr_train: 3
-      gpsr2024_seen: 4
-      gpsr2024_unseen: 4
-      alfred_train: 3
-      alfred_valid_seen: 3
-      alfred_valid_unseen: 3
+      gpsr_train: 2
+      egpsr_train: 2
+      gpsr2024_seen: 3
+      gpsr2024_unseen: 3
+      alfred_train: 2
+      alfred_valid_seen: 2
+      alfred_valid_unseen: 2
 train:                      # a few steps on tiny_random: code path, not quality
   max_steps: 4
   eval_every: 2
@@ -27,7 +27,9 @@ train:                      # a few steps on tiny_random: code path, not quality
   grad_accum: 1
   limit: 24
   dev:
-    per_split: 2
+    per_split: 1
+decoding:
+  max_new_tokens: 48        # an untrained model never ends its plan: bound the smoke run's decoding
 noise:
   spoken:
     model: tiny.en          # the small recogniser, plain beam search: seconds, not minutes

@@ -14,7 +14,7 @@ grad_accum: 4
 optim: auto                    # auto: adamw_8bit for a 4-bit model on CUDA (the paper), else adamw_torch
 max_length: 1536               # longer prompt + plan: the example is dropped (counted), never truncated
 gradient_checkpointing: auto   # auto: on with CUDA, off on CPU (it does not pay there)
-dtype: auto                    # autocast dtype (voiceplan.llm.models.pick_dtype): bf16 where supported, else fp32
+dtype: auto                    # training autocast dtype (voiceplan.llm.models.pick_dtype): bf16 where supported, else fp32
 threads: null                  # torch threads; null: torch's default
 # early stopping (voiceplan.training.callback)
 eval_every: 50                 # optimizer steps between dev evaluations (and checkpoints)
@@ -30,7 +30,6 @@ limit: null                    # a seeded sample of this many training examples;
 dev:
   per_split: 20                # dev commands held out of each training split (all their copies leave training)
   seed: ${seed}
-dev_batch_size: 16             # LLMPlanner batch for the dev evaluation
 # where things go: checkpoints outside the DVC outputs (DVC deletes outs before it runs a stage), so a
 # killed run resumes; the kept adapter is the stage's output
 work_dir: checkpoints/${model.name}-lora

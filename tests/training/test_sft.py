@@ -77,3 +77,26 @@ def test_budget_stops_training(tiny, records, tmp_path):
     spec = TrainSpec(max_steps=500, eval_every=1000, patience=5, grad_accum=1, budget_minutes=1e-4)
     out = train_adapter(tiny, records, spec, work_dir=tmp_path / "work", evaluate=Scripted([0.3]), seed=0)
     assert out.stopped == "budget" and out.steps == 1 and [e["step"] for e in out.curve] == [1]
+
+
+def test_dev_evaluator_plans_with_the_llm_planner_and_scores(tiny, noisy_train, prompt_cfg):
+    """The real dev evaluation: LLMPlanner (with GCD) on the model in training, scored in the simulator."""
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.planners.llm import LLMPlanner
+    from voiceplan.training.callback import DevEvaluator
+
+    dev = split_training_data(noisy_train, dev_per_split=2, seed=0).dev
+    built: list[str] = []
+
+    def planner_for(key, model):
+        built.append(key)
+        return LLMPlanner(load_arena("gpsr2018"), loaded=tiny, gcd=True, prompt_cfg=prompt_cfg, max_new_tokens=24)
+
+    evaluate = DevEvaluator(dev, lambda e: "seen", planner_for)
+    tiny.model.train()
+    metrics = evaluate(tiny.model)
+    assert metrics["n"] == len(dev) and 0.0 <= metrics["action_success"] <= 1.0
+    assert set(metrics) >= {"action_success", "sr", "gc", "ec", "empty", "invalid"}
+    assert tiny.model.training                       # back in training mode afterwards
+    evaluate(tiny.model)
+    assert built == ["seen", "seen"]                 # rebuilt each time: the prefix KV cache goes stale in training

@@ -22,11 +22,15 @@ def arena_key(cfg: DictConfig, split: str) -> str:
     return "alfred"
 
 
-def llm_planner(cfg: DictConfig, key: str, loaded: Any, batch_size: int) -> Any:
-    """The LLMPlanner for an arena key (`arena_key`), with the configured prompt and GCD setting."""
+def llm_planner(cfg: DictConfig, key: str, loaded: Any) -> Any:
+    """The LLMPlanner for an arena key (`arena_key`) on an already loaded model, with the configured prompt,
+    GCD setting and decoding (`conf/decoding`)."""
     from voiceplan.arenas.model import load_arena
     from voiceplan.planners.llm import LLMPlanner
 
+    decoding = plain(cfg.decoding)
     arena = None if key == "alfred" else load_arena(cfg.arenas[key])
     return LLMPlanner(arena, loaded=loaded, gcd=bool(cfg.adaptation.gcd), prompt_cfg=plain(cfg.prompt),
-                      batch_size=batch_size)
+                      max_new_tokens=int(decoding["max_new_tokens"]), batch_size=int(decoding["batch_size"]),
+                      prefix_cache=bool(decoding["prefix_cache"]), fast_forward=bool(decoding["fast_forward"]),
+                      grammar=decoding.get("grammar"))

@@ -42,11 +42,12 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     if adapter is not None and not (adapter / "adapter_config.json").exists():
         raise StageError(f"no trained adapter in {adapter}: run `dvc repro train` first")
     params = {"model": plain(cfg.model), "adaptation": plain(cfg.adaptation), "eval.llm": plain(spec),
+              "prompt": plain(cfg.prompt), "decoding": plain(cfg.decoding),
               "eval.splits": list(cfg.eval.splits), "adapter": str(adapter) if adapter else None}
     results: dict[str, Any] = {}
     with tracked_run("plan_eval", params, cfg) as run_log:
         try:
-            loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(spec.dtype))
+            loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(cfg.decoding.dtype))
         except ModelUnavailable as exc:
             raise StageError(str(exc)) from None
         planners: dict[str, Any] = {}
@@ -55,7 +56,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
             examples = sample(load_examples(dataset_path(cfg, split)), sizes.get(split), int(cfg.seed), split)
             key = arena_key(cfg, split)
             if key not in planners:
-                planners[key] = llm_planner(cfg, key, loaded, int(spec.batch_size))
+                planners[key] = llm_planner(cfg, key, loaded)
             records, metrics = evaluate_planner(planners[key], examples, desc=f"llm {split}")
             write_jsonl(Path(spec.plans_dir) / f"{split}.jsonl", records)
             overall = metrics["overall"]

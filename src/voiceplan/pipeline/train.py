@@ -29,14 +29,14 @@ def training_settings(cfg: DictConfig, data_digest: str) -> dict[str, Any]:
     """Everything that shapes the run (a checkpoint made under other settings is not resumed)."""
     train = {k: v for k, v in plain(cfg.train).items() if k not in ("work_dir", "out_dir", "budget_minutes")}
     return {"train": train, "model": plain(cfg.model), "prompt": plain(cfg.prompt), "seed": int(cfg.seed),
-            "gcd": bool(cfg.adaptation.gcd), "data": data_digest}
+            "gcd": bool(cfg.adaptation.gcd), "decoding": plain(cfg.decoding), "data": data_digest}
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
     reports = Path(cfg.paths.reports)
     out_dir = Path(cfg.train.out_dir)
     params = {"model": plain(cfg.model), "adaptation": plain(cfg.adaptation), "train": plain(cfg.train),
-              "prompt": plain(cfg.prompt), "seed": int(cfg.seed)}
+              "prompt": plain(cfg.prompt), "decoding": plain(cfg.decoding), "seed": int(cfg.seed)}
     with tracked_run("train", params, cfg) as run_log:
         if not cfg.adaptation.lora:
             summary = {"trained": False, "adaptation": str(cfg.adaptation.name),
@@ -86,7 +86,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
         return torch.autocast(device_type=device, dtype=torch.bfloat16, enabled=bf16)
 
     def planner_for(key: str, model: Any) -> Any:
-        return llm_planner(cfg, key, dataclasses.replace(loaded, model=model), int(cfg.train.dev_batch_size))
+        return llm_planner(cfg, key, dataclasses.replace(loaded, model=model))
 
     evaluator = DevEvaluator(data.dev, lambda e: arena_key(cfg, e.split), planner_for, autocast=autocast)
     with mlflow.start_run(run_name="training", nested=True):
@@ -96,6 +96,8 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
         # console and MLflow only: training.json stays byte-identical whether or not a run was resumed
         log.info("resumed from checkpoint-%d", outcome.resumed_from)
         mlflow.set_tag("resumed_from", str(outcome.resumed_from))
+    if outcome.trainable_params:      # 0 when a finished run was only republished
+        mlflow.log_param("trainable_params", outcome.trainable_params)
     summary = {
         "trained": True, "adaptation": "lora", "model": str(cfg.model.name), "steps": outcome.steps,
         "seconds": outcome.seconds, "best_step": outcome.best_step,
@@ -103,7 +105,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
         "best_dev_sr": next((e["dev_sr"] for e in outcome.curve if e["step"] == outcome.best_step), None),
         "stopped": outcome.stopped, "evaluations": len(outcome.curve),
         "examples_seen": outcome.steps * spec.batch_size * spec.grad_accum, "train_examples": len(records),
-        "dropped_too_long": dropped, "dev_examples": len(data.dev), "trainable_params": outcome.trainable_params,
+        "dropped_too_long": dropped, "dev_examples": len(data.dev),
         "compute_dtype": str(loaded.dtype).removeprefix("torch."), "data": data.summary,
     }
     return outcome, summary

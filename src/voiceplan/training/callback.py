@@ -29,10 +29,11 @@ DEV_METRICS = ("action_success", "sr", "gc", "ec", "empty", "invalid")
 
 
 class DevEvaluator:
-    """Plans the dev slice with the model in training and scores it (one planner per arena, built once).
+    """Plans the dev slice with the model in training and scores it (one planner per arena).
 
-    `planner_for(key, model)` builds an `LLMPlanner` for an arena key (the split's arena; ALFRED: None);
-    the model object stays the same throughout training, so the planners (and their grammars) are reused.
+    `planner_for(key, model)` builds an `LLMPlanner` for an arena key (the split's arena; ALFRED: None).
+    The planners are built afresh at every evaluation: a planner keeps the KV cache of the shared prompt
+    prefix, which is stale once the weights have moved (the grammars are cached by voiceplan.llm itself).
     """
 
     def __init__(self, dev: Sequence[Example], arena_key: Callable[[Example], str],
@@ -42,7 +43,6 @@ class DevEvaluator:
             self.groups.setdefault(arena_key(example), []).append(example)
         self.planner_for = planner_for
         self.autocast = autocast
-        self._planners: dict[str, Any] = {}
 
     def __call__(self, model: Any) -> dict[str, float]:
         import contextlib
@@ -58,9 +58,7 @@ class DevEvaluator:
         try:
             with torch.no_grad(), (self.autocast() if self.autocast else contextlib.nullcontext()):
                 for key, examples in sorted(self.groups.items()):
-                    if key not in self._planners:
-                        self._planners[key] = self.planner_for(key, model)
-                    _, metrics = evaluate_planner(self._planners[key], examples, desc=f"dev {key}")
+                    _, metrics = evaluate_planner(self.planner_for(key, model), examples, desc=f"dev {key}")
                     overall = metrics["overall"]
                     for m in DEV_METRICS:
                         totals[m] += float(overall[m]) * overall["n"]
