@@ -1,0 +1,74 @@
+"""Batched greedy decoding with a reused prefix gives the tokens one-at-a-time decoding gives, and the
+tokens transformers' own greedy `generate` gives."""
+from __future__ import annotations
+
+import pytest
+import torch
+
+from voiceplan.llm.decoding import Decoder, common_prefix
+from voiceplan.llm.grammar import grammar_for
+from voiceplan.planners.llm import shared_prompt_prefix, stop_ids
+from voiceplan.llm.prompt import render_prompt
+
+COMMANDS = [["bring me a cola from the kitchen cabinet"], ["go to the office"],
+            ["tell me how many people in the living room are sitting", "tell me how many people are sitting"],
+            ["follow Angel"], ["find the biggest fruit on the desk and give it to me"], ["what"]]
+
+
+def test_common_prefix():
+    assert common_prefix([[1, 2, 3], [1, 2, 4], [1, 2]]) == 2
+    assert common_prefix([[5], [6]]) == 0 and common_prefix([]) == 0
+
+
+@pytest.fixture(scope="module")
+def prompts(tiny, paper_prompt, arena_map):
+    tok = tiny.tokenizer
+    return [tok(render_prompt(tok, h, arena_map, paper_prompt), add_special_tokens=False)["input_ids"]
+            for h in COMMANDS] + [tok(render_prompt(tok, COMMANDS[0], None, paper_prompt),
+                                      add_special_tokens=False)["input_ids"]]
+
+
+def decoder(tiny, **kw) -> Decoder:
+    return Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=16, **kw)
+
+
+@pytest.mark.parametrize("gcd", [False, True])
+def test_batched_equals_one_at_a_time(tiny, paper_prompt, arena, prompts, gcd):
+    grammar = grammar_for(arena, tiny.model, tiny.tokenizer) if gcd else None
+    prefix = shared_prompt_prefix(tiny.tokenizer, paper_prompt)
+    alone = [decoder(tiny, prefix_cache=False).generate([p], grammar)[0].token_ids for p in prompts]
+    together = decoder(tiny).generate(prompts, grammar, prefix)
+    assert [g.token_ids for g in together] == alone
+    cached = decoder(tiny)
+    assert [cached.generate([p], grammar, prefix)[0].token_ids for p in prompts] == alone
+    assert cached.timings.prefix_reused == len(prefix) * len(prompts)
+
+
+def test_same_tokens_as_transformers_generate(tiny, prompts):
+    dec = decoder(tiny)
+    ours = dec.generate(prompts[:3])
+    for p, g in zip(prompts[:3], ours):
+        with torch.inference_mode():
+            out = tiny.model.generate(torch.tensor([p]), attention_mask=torch.ones(1, len(p), dtype=torch.long),
+                                      max_new_tokens=16, do_sample=False, eos_token_id=sorted(dec.stop_ids),
+                                      pad_token_id=tiny.tokenizer.pad_token_id)
+        new = out[0, len(p):].tolist()
+        new = [t for t in new if t not in dec.stop_ids][:len(new)]
+        assert g.token_ids == new[:len(g.token_ids)] and len(g.token_ids) == len(new)
+
+
+def test_fast_forward_keeps_the_grammar(tiny, arena, prompts):
+    from jsonschema import Draft202012Validator
+
+    from voiceplan.llm.grammar import plan_schema
+
+    grammar = grammar_for(arena, tiny.model, tiny.tokenizer)
+    dec = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=64, fast_forward=True)
+    validator = Draft202012Validator(plan_schema(arena))
+    import json
+
+    for p in prompts:
+        g = dec.generate([p], grammar)[0]
+        if g.stopped:
+            assert validator.is_valid(json.loads(g.text))
+    assert dec.timings.decode_steps < dec.timings.decode_tokens
