@@ -51,10 +51,24 @@ def bench_speech() -> dict[str, Any]:
     return bench_asr(20)
 
 
+def bench_llm_planner(data_dir: Path, n: int) -> dict[str, Any]:
+    from voiceplan.llm.bench import bench_planner
+
+    return bench_planner(data_dir, n=n)
+
+
+def bench_grammar_backends() -> dict[str, Any]:
+    from voiceplan.llm.bench import bench_grammar
+
+    return bench_grammar()
+
+
 BENCHMARKS: dict[str, Callable[..., dict[str, Any]]] = {
     "simulator": lambda args: bench_simulator_on_datasets(Path(args.data)),
     "noise": lambda args: bench_noise_levels(),
     "asr": lambda args: bench_speech(),
+    "planner": lambda args: bench_llm_planner(Path(args.data), args.plans),
+    "grammar": lambda args: bench_grammar_backends(),
 }
 
 
@@ -63,6 +77,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("names", nargs="*", help=f"which of {', '.join(BENCHMARKS)} (default: all)")
     parser.add_argument("--data", default="data", help="datasets to benchmark the simulator on")
     parser.add_argument("--out", default="reports/bench", help="where the JSON results go")
+    parser.add_argument("--plans", type=int, default=64, help="commands the planner benchmark plans")
     args = parser.parse_args(argv)
     unknown = set(args.names) - set(BENCHMARKS)
     if unknown:

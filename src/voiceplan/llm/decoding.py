@@ -72,6 +72,7 @@ class Decoder:
     min_prefix: int = 16                 # shorter shared prefixes are not worth a cache
     _prefixes: "OrderedDict[tuple[int, ...], Any]" = field(default_factory=OrderedDict, repr=False)
     timings: Timings = field(default_factory=Timings, repr=False)
+    calls: list[tuple[int, float]] = field(default_factory=list, repr=False)  # (rows, seconds) per batch
 
     @property
     def device(self) -> torch.device:
@@ -182,6 +183,7 @@ class Decoder:
             t.decode_steps += 1
         t.decode_s = time.perf_counter() - decode_start
         self.timings.add(t)
+        self.calls.append((b, time.perf_counter() - start))
         return [Generation(row, self.tokenizer.decode(row, skip_special_tokens=True), stopped[i])
                 for i, row in enumerate(generated)]
 

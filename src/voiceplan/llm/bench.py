@@ -1,0 +1,212 @@
+"""Planner speed (`make bench` -> reports/bench/planner.json, grammar.json), all measured in one process on
+the same commands: the naive baseline (fp32, one command at a time, plain `model.generate`) against the
+batched planner (bf16 where the CPU has it, shared prefix cached) without and with GCD, and the latency of
+one command on the robot's path (batch 1, GCD). `grammar` compares the constrained-decoding backends.
+"""
+from __future__ import annotations
+
+import resource
+import statistics
+import time
+from pathlib import Path
+from typing import Any
+
+import torch
+
+
+def _rss_mb() -> float:
+    return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
+
+
+def _quantiles(values: list[float]) -> dict[str, float]:
+    values = sorted(values)
+    p90 = values[min(len(values) - 1, int(round(0.9 * (len(values) - 1))))]
+    return {"median_s_per_plan": round(statistics.median(values), 4), "p90_s_per_plan": round(p90, 4)}
+
+
+def _commands(data_dir: Path, n: int, split: str) -> list[Any]:
+    from voiceplan.pipeline.datasets import load_examples
+
+    path = data_dir / "commands" / f"{split}.jsonl"
+    return load_examples(path)[:n] if path.is_file() else []
+
+
+def _naive(loaded: Any, planner: Any, items: list[tuple[list[str], Any]]) -> tuple[list[dict], dict[str, Any]]:
+    """One command at a time with transformers' own greedy generate, fp32, no cache reuse, no grammar."""
+    stops = sorted(planner.decoder.stop_ids)
+    times, records, new_tokens, prompt_tokens = [], [], 0, 0
+    for hyps, smap in items:
+        start = time.perf_counter()
+        ids = torch.tensor([planner.prompt_ids(hyps, smap)])
+        with torch.inference_mode():
+            out = loaded.model.generate(ids, attention_mask=torch.ones_like(ids), do_sample=False,
+                                        max_new_tokens=planner.decoder.max_new_tokens, eos_token_id=stops,
+                                        pad_token_id=loaded.tokenizer.pad_token_id)
+        new = out[0, ids.shape[1]:].tolist()
+        stopped = bool(new) and new[-1] in stops
+        text = loaded.tokenizer.decode([t for t in new if t not in stops], skip_special_tokens=True)
+        records.append(planner._result(text, stopped, None).to_record(0))
+        times.append(time.perf_counter() - start)
+        new_tokens += len(new)
+        prompt_tokens += ids.shape[1]
+    total = sum(times)
+    return records, {"plans": len(items), "total_s": round(total, 2), **_quantiles(times),
+                     "plans_per_s": round(len(items) / total, 3), "prompt_tokens": prompt_tokens,
+                     "new_tokens": new_tokens, "tokens_per_s_overall": round((prompt_tokens + new_tokens) / total, 1),
+                     "peak_rss_mb": _rss_mb()}
+
+
+def _batched(planner: Any, items: list[tuple[list[str], Any]]) -> tuple[list[dict], dict[str, Any]]:
+    from voiceplan.llm.decoding import Timings
+
+    planner.decoder.timings = Timings()
+    planner.decoder.calls = []
+    size = planner.batch_size
+    start = time.perf_counter()
+    results = planner.plan_batch(items)  # all at once, as evaluation hands them over
+    total = time.perf_counter() - start
+    records = [r.to_record(0) for r in results]
+    t = planner.decoder.timings
+    n_batches = len(planner.decoder.calls)
+    # a plan's cost: its batch's time shared by the batch's rows
+    per_plan = [seconds / rows for rows, seconds in planner.decoder.calls for _ in range(rows)]
+    return records, {
+        "plans": len(items), "batch_size": size, "batches": n_batches, "total_s": round(total, 2), **_quantiles(per_plan),
+        "plans_per_s": round(len(items) / total, 3),
+        "prefill_tokens": t.prefill_tokens, "prefix_tokens_reused": t.prefix_reused,
+        "prefill_tokens_per_s": round(t.prefill_tokens / t.prefill_s, 1) if t.prefill_s else None,
+        "decode_tokens": t.decode_tokens, "decode_steps": t.decode_steps,
+        "decode_tokens_per_s": round(t.decode_tokens / t.decode_s, 1) if t.decode_s else None,
+        "gcd_s": round(t.grammar_s, 3),
+        "gcd_overhead_ms_per_token": round(1000 * t.grammar_s / t.decode_tokens, 3) if t.decode_tokens else None,
+        "peak_rss_mb": _rss_mb()}
+
+
+def _latency(planner: Any, items: list[tuple[list[str], Any]]) -> dict[str, Any]:
+    times = []
+    for hyps, smap in items:
+        start = time.perf_counter()
+        planner.plan(hyps, smap)
+        times.append(time.perf_counter() - start)
+    times.sort()
+    return {"commands": len(items), "p50_s": round(statistics.median(times), 3),
+            "p90_s": round(times[min(len(times) - 1, int(round(0.9 * (len(times) - 1))))], 3)}
+
+
+def _agreement(a: list[dict], b: list[dict]) -> float:
+    return round(sum(x["actions"] == y["actions"] for x, y in zip(a, b)) / max(1, len(a)), 4)
+
+
+def bench_planner(data_dir: Path, n: int = 64, latency_n: int = 16, split: str = "gpsr2024_unseen",
+                  cfg: Any = None) -> dict[str, Any]:
+    """See the module doc. The model and adapter are the pipeline's (adapter only where trained)."""
+    from omegaconf import OmegaConf
+
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.llm.models import ModelUnavailable, load_model, pick_dtype
+    from voiceplan.planners.llm import LLMPlanner, pipeline_config
+
+    examples = _commands(data_dir, n, split)
+    if not examples:
+        return {"skipped": f"no {split} commands under {data_dir}: run `make repro` first"}
+    cfg = cfg if cfg is not None else pipeline_config()
+    model_cfg = OmegaConf.to_container(cfg.model, resolve=True)
+    adapter = OmegaConf.select(cfg, "train.out_dir")
+    adapter = adapter if adapter and (Path(adapter) / "adapter_config.json").is_file() else None
+    decoding = OmegaConf.to_container(cfg.decoding, resolve=True)
+    prompt_cfg = OmegaConf.to_container(cfg.prompt, resolve=True)
+    arena = load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
+    items = [(e.hypotheses or [e.command], e.map) for e in examples]
+    common = dict(prompt_cfg=prompt_cfg, max_new_tokens=int(decoding["max_new_tokens"]), grammar=decoding["grammar"])
+    try:
+        fp32 = load_model(model_cfg, adapter=adapter, dtype="fp32")
+    except ModelUnavailable as exc:
+        return {"skipped": str(exc)}
+    result: dict[str, Any] = {"model": model_cfg["name"], "adapter": adapter or "none (untrained base model)",
+                              "split": split, "threads": torch.get_num_threads(),
+                              "compute_dtype": str(pick_dtype(str(decoding["dtype"]))).removeprefix("torch.")}
+    naive_planner = LLMPlanner(arena, loaded=fp32, gcd=False, batch_size=1, prefix_cache=False, **common)
+    naive_records, result["naive_fp32_one_at_a_time"] = _naive(fp32, naive_planner, items)
+    del fp32, naive_planner
+    loaded = load_model(model_cfg, adapter=adapter, dtype=str(decoding["dtype"]))
+    size = int(decoding["batch_size"])
+    plain = LLMPlanner(arena, loaded=loaded, gcd=False, batch_size=size, **common)
+    plain_records, result["batched"] = _batched(plain, items)
+    gcd = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, **common)
+    gcd_records, result["batched_gcd"] = _batched(gcd, items)
+    no_prefix = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, prefix_cache=False, **common)
+    _, result["batched_gcd_no_prefix_cache"] = _batched(no_prefix, items)
+    one = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, **common)
+    result["deployed_batch1_gcd_latency"] = _latency(one, items[:latency_n])
+    ff = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, fast_forward=True, **common)
+    result["deployed_batch1_gcd_fast_forward_latency"] = _latency(ff, items[:latency_n])
+    naive_s = result["naive_fp32_one_at_a_time"]["total_s"]
+    result["speedup"] = round(naive_s / result["batched_gcd"]["total_s"], 2)
+    result["speedup_without_gcd"] = round(naive_s / result["batched"]["total_s"], 2)
+    result["agreement_with_naive"] = {"batched": _agreement(naive_records, plain_records),
+                                      "batched_gcd": _agreement(naive_records, gcd_records)}
+    result["parseable_share"] = {name: round(sum(not r.get("reason", "").startswith("unparseable") for r in recs)
+                                             / len(recs), 4)
+                                 for name, recs in (("naive", naive_records), ("batched", plain_records),
+                                                    ("batched_gcd", gcd_records))}
+    result["peak_rss_mb"] = _rss_mb()
+    return result
+
+
+def bench_grammar(backends: tuple[str, ...] = ("llguidance", "outlines_core"), steps: int = 48,
+                  batch: int = 8, cfg: Any = None) -> dict[str, Any]:
+    """Grammar build time and masking cost per token for each backend on the robocup2024 grammar (with the
+    pipeline's tokenizer): the measurement behind the backend choice. outlines_core compiles the schema
+    to one regex/automaton; its `maxItems` blows the automaton up, so it is measured without that bound."""
+    from omegaconf import OmegaConf
+
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.llm.grammar import Grammar, outlines_processor, plan_schema
+    from voiceplan.llm.models import ModelUnavailable, load_model
+
+    cfg = cfg if cfg is not None else __import__("voiceplan.planners.llm", fromlist=["x"]).pipeline_config()
+    try:
+        loaded = load_model(OmegaConf.to_container(cfg.model, resolve=True), dtype="fp32")
+    except ModelUnavailable as exc:
+        return {"skipped": str(exc)}
+    arena = load_arena("robocup2024")
+    options = OmegaConf.to_container(cfg.decoding.grammar, resolve=True)
+    vocab = len(loaded.tokenizer)
+    out: dict[str, Any] = {"arena": arena.name, "batch": batch, "steps": steps}
+    for backend in backends:
+        opts = {**options, "max_actions": None} if backend == "outlines_core" else options
+        schema = plan_schema(arena, opts)
+        start = time.perf_counter()
+        if backend == "llguidance":
+            grammar = Grammar(schema, loaded.model, loaded.tokenizer)
+        else:
+            processor = outlines_processor(schema, loaded.model, loaded.tokenizer, backend)
+        build = time.perf_counter() - start
+        torch.manual_seed(0)
+        spent, tokens = 0.0, 0
+        if backend == "llguidance":
+            constraint = grammar.start(batch)
+            rows = list(range(batch))
+            for _ in range(steps):
+                logits = torch.randn(len(rows), vocab)
+                t = time.perf_counter()
+                constraint.mask(logits, rows)
+                chosen = logits.argmax(-1).tolist()
+                rows = [r for r, tok in zip(rows, chosen) if constraint.consume(r, tok)]
+                spent += time.perf_counter() - t
+                tokens += len(chosen)
+                if not rows:
+                    break
+        else:
+            processor.reset()
+            ids = torch.zeros((batch, 0), dtype=torch.long)
+            for _ in range(steps):
+                logits = torch.randn(batch, vocab)
+                t = time.perf_counter()
+                logits = processor(ids, logits)
+                spent += time.perf_counter() - t
+                ids = torch.cat([ids, logits.argmax(-1)[:, None]], dim=1)
+                tokens += batch
+        out[backend] = {"build_s": round(build, 2), "ms_per_token": round(1000 * spent / max(1, tokens), 3),
+                        "schema": "no maxItems" if backend == "outlines_core" else "full"}
+    return out
