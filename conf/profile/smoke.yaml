@@ -22,7 +22,7 @@ profile:
       alfred_valid_unseen: 2
 train:                      # a few steps on tiny_random: code path, not quality
   max_steps: 4
-  eval_every: 2
+  eval_every: 4             # one dev evaluation (the callback's decisions are unit-tested in tests/training)
   patience: 2
   grad_accum: 1
   limit: 24
