@@ -166,6 +166,7 @@ stages:
       - stages/prepare_model.py
       - src/voiceplan/pipeline/prepare_model.py
       - src/voiceplan/llm/models.py
+      - src/voiceplan/io.py
     params:
       - model
     outs:

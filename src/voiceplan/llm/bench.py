@@ -14,6 +14,12 @@ from typing import Any
 import torch
 
 
+def _say(what: str) -> None:
+    import sys
+
+    print(f"  planner bench: {what}", file=sys.stderr, flush=True)
+
+
 def _rss_mb() -> float:
     return round(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024, 1)
 
@@ -125,17 +131,22 @@ def bench_planner(data_dir: Path, n: int = 64, latency_n: int = 16, split: str =
     result: dict[str, Any] = {"model": model_cfg["name"], "adapter": adapter or "none (untrained base model)",
                               "split": split, "threads": torch.get_num_threads(),
                               "compute_dtype": str(pick_dtype(str(decoding["dtype"]))).removeprefix("torch.")}
+    _say("naive fp32, one at a time")
     naive_planner = LLMPlanner(arena, loaded=fp32, gcd=False, batch_size=1, prefix_cache=False, **common)
     naive_records, result["naive_fp32_one_at_a_time"] = _naive(fp32, naive_planner, items)
     del fp32, naive_planner
     loaded = load_model(model_cfg, adapter=adapter, dtype=str(decoding["dtype"]))
     size = int(decoding["batch_size"])
+    _say("batched, no GCD")
     plain = LLMPlanner(arena, loaded=loaded, gcd=False, batch_size=size, **common)
     plain_records, result["batched"] = _batched(plain, items)
+    _say("batched, GCD")
     gcd = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, **common)
     gcd_records, result["batched_gcd"] = _batched(gcd, items)
+    _say("batched, GCD, no prefix cache")
     no_prefix = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, prefix_cache=False, **common)
     _, result["batched_gcd_no_prefix_cache"] = _batched(no_prefix, items)
+    _say("batch 1 latency (GCD; then with fast-forward)")
     one = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, **common)
     result["deployed_batch1_gcd_latency"] = _latency(one, items[:latency_n])
     ff = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, fast_forward=True, **common)

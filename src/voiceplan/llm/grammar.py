@@ -175,13 +175,13 @@ class BatchConstraint:
         return bool(self.matchers[row].is_accepting())
 
 
-_CACHE: dict[tuple[str, int], Grammar] = {}
+_CACHE: dict[tuple[str, int, str, int], Grammar] = {}
 
 
 def grammar_for(arena: "Arena | None", model: Any, tokenizer: Any, options: Mapping[str, Any] | None = None) -> Grammar:
     """The arena's grammar for this tokenizer, compiled once per process and reused."""
     schema = plan_schema(arena, options)
-    key = (schema_text(schema), id(tokenizer))
+    key = (schema_text(schema), id(tokenizer), str(getattr(tokenizer, "name_or_path", "")), len(tokenizer))
     if key not in _CACHE:
         _CACHE[key] = Grammar(schema, model, tokenizer)
     return _CACHE[key]
