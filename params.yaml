@@ -939,7 +939,7 @@ train:
   max_length: 1536
   gradient_checkpointing: auto
   dtype: auto
-  threads: null
+  threads: 1
   eval_every: 15
   patience: 4
   min_delta: 0.0

@@ -26,5 +26,6 @@ train:                      # a wall-clock budget on the 2-core CPU; lr: see the
   warmup_steps: 5
   eval_every: 15
   patience: 4
+  threads: 1                # measured on the shared 2-core machine: 1 torch thread ~2x faster a step than 2, at 1/4 the CPU
   dev:
     per_split: 12
