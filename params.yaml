@@ -916,6 +916,7 @@ prompt:
   hypotheses: 'The instruction hypotheses are:'
 decoding:
   dtype: auto
+  threads: null
   batch_size: 16
   max_new_tokens: 192
   prefix_cache: true

@@ -120,6 +120,9 @@ def bench_planner(data_dir: Path, n: int = 64, latency_n: int = 16, split: str =
     adapter = OmegaConf.select(cfg, "train.out_dir")
     adapter = adapter if adapter and (Path(adapter) / "adapter_config.json").is_file() else None
     decoding = OmegaConf.to_container(cfg.decoding, resolve=True)
+    from voiceplan.planners.llm import use_threads
+
+    use_threads(decoding.get("threads"))
     prompt_cfg = OmegaConf.to_container(cfg.prompt, resolve=True)
     arena = load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
     items = [(e.hypotheses or [e.command], e.map) for e in examples]

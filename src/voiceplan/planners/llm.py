@@ -103,6 +103,14 @@ def shared_prompt_prefix(tokenizer: Any, prompt_cfg: Mapping[str, Any]) -> list[
 
 # --- the `llm` factory: a planner from the pipeline's configuration -------------------------------------
 
+def use_threads(threads: int | None) -> None:
+    """torch's thread count for planning (None: leave torch's default)."""
+    if threads:
+        import torch
+
+        torch.set_num_threads(int(threads))
+
+
 def pipeline_config() -> Any:
     """The pipeline's configuration: params.yaml beside conf/ (what DVC ran), else conf/ composed."""
     from omegaconf import OmegaConf
@@ -151,6 +159,7 @@ def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter
         adapter = OmegaConf.select(cfg, "train.out_dir") or f"models/{model_cfg['name']}-lora"
     decoding = OmegaConf.to_container(cfg.decoding, resolve=True) if "decoding" in cfg else {}
     decoding.update(overrides)
+    use_threads(decoding.get("threads"))
     loaded = load_model(model_cfg, adapter=adapter, dtype=str(decoding.get("dtype", "auto")))
     return LLMPlanner(arena, loaded=loaded, gcd=bool(adapt.get("gcd")),
                       prompt_cfg=OmegaConf.to_container(cfg.prompt, resolve=True),
