@@ -46,6 +46,9 @@ def run(cfg: DictConfig) -> dict[str, Any]:
               "eval.splits": list(cfg.eval.splits), "adapter": str(adapter) if adapter else None}
     results: dict[str, Any] = {}
     with tracked_run("plan_eval", params, cfg) as run_log:
+        from voiceplan.planners.llm import use_threads
+
+        use_threads(cfg.decoding.get("threads"))
         try:
             loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(cfg.decoding.dtype))
         except ModelUnavailable as exc:
