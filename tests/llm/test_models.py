@@ -107,3 +107,20 @@ def test_prepared_checkpoint_is_plain_and_seeded(tiny_cfg, tmp_path):
     a = load_file(tmp_path / "again" / "model.safetensors")
     b = load_file(f"{tiny_cfg['checkpoint']}/model.safetensors")
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
+
+
+def test_checkpoint_folder_is_replaced_atomically(tmp_path):
+    from voiceplan.io import atomic_dir
+
+    target = tmp_path / "models" / "m"
+    with atomic_dir(target) as tmp:
+        (tmp / "a.txt").write_text("one")
+    with pytest.raises(RuntimeError):
+        with atomic_dir(target) as tmp:
+            (tmp / "a.txt").write_text("half")
+            raise RuntimeError("killed mid-write")
+    assert (target / "a.txt").read_text() == "one"
+    with atomic_dir(target) as tmp:
+        (tmp / "b.txt").write_text("two")
+    assert sorted(p.name for p in target.iterdir()) == ["b.txt"]
+    assert sorted(p.name for p in target.parent.iterdir()) == ["m"]
