@@ -26,6 +26,10 @@ plots:
       x: wer
       y:
         reports/plots/baseline_wer.json: [sr, ec, empty, sr_or_empty]
+  - train_curve:
+      x: step
+      y:
+        reports/plots/train_curve.json: [dev_action_success, dev_sr, loss]
   - reports/figures/datasets.png
   - reports/figures/baseline_wer.png
   # the paper's result figures (stage report): the same data as its PNGs
@@ -47,6 +51,7 @@ plots:
   - reports/figures/fig3_generalization.png
   - reports/figures/fig4_wer.png
   - reports/figures/fig5_ablation.png
+  - reports/figures/train_curve.png
 
 stages:
   generate_commands:
@@ -215,6 +220,9 @@ stages:
       - src/voiceplan/arenas
       - src/voiceplan/plans
       - src/voiceplan/world
+      - src/voiceplan/alfred
+      - src/voiceplan/llm
+      - src/voiceplan/planners/llm.py
       - data/operator
     params:
       - eval.operator_splits
@@ -280,6 +288,9 @@ stages:
       - src/voiceplan/arenas
       - src/voiceplan/plans
       - src/voiceplan/world
+      - src/voiceplan/alfred
+      - src/voiceplan/llm
+      - src/voiceplan/planners/llm.py
       - data/commands
       - data/alfred
       - data/noisy
@@ -378,6 +389,9 @@ stages:
       - src/voiceplan/arenas
       - src/voiceplan/plans
       - src/voiceplan/world
+      - src/voiceplan/alfred
+      - src/voiceplan/llm
+      - src/voiceplan/planners/llm.py
       - data/noisy/${item.split}/wer_${item.wer}.jsonl
     params:
       - eval.out_dir
@@ -432,4 +446,108 @@ stages:
           cache: false
     metrics:
       - reports/metrics/paper_comparison.json:
+  prepare_model:
+    cmd: python stages/prepare_model.py --from-params
+    deps:
+      - stages/prepare_model.py
+      - src/voiceplan/pipeline/prepare_model.py
+      - src/voiceplan/llm/models.py
+      - src/voiceplan/io.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+    params:
+      - model
+    outs:
+      - models/${model.name}
+
+  # LoRA fine-tuning with early stopping on dev action success. Checkpoints go to ${train.work_dir}
+  # (outside the outs, which DVC deletes before running the stage), so a killed run resumes there.
+  train:
+    cmd: python stages/train.py --from-params
+    deps:
+      - stages/train.py
+      - src/voiceplan/pipeline/train.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/training
+      - src/voiceplan/llm
+      - src/voiceplan/planners
+      - src/voiceplan/evaluation
+      - src/voiceplan/sim
+      - src/voiceplan/reporting/train_curve.py
+      - src/voiceplan/alfred
+      - src/voiceplan/arenas
+      - src/voiceplan/datasets
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/world
+      - ${train.data}
+      - models/${model.name}
+    params:
+      - seed
+      - model
+      - adaptation
+      - prompt
+      - decoding
+      - train
+    outs:
+      - ${train.out_dir}
+      - reports/plots/train_curve.json:
+          cache: false
+      - reports/figures/train_curve.png:
+          cache: false
+    metrics:
+      - reports/metrics/train.json:
+          cache: false
+
+  plan_eval:
+    cmd: python stages/plan_eval.py --from-params
+    deps:
+      - stages/plan_eval.py
+      - src/voiceplan/pipeline/plan_eval.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/llm
+      - src/voiceplan/planners
+      - src/voiceplan/evaluation
+      - src/voiceplan/sim
+      - src/voiceplan/alfred
+      - src/voiceplan/arenas
+      - src/voiceplan/datasets
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/world
+      - data/commands
+      - data/alfred
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - model
+      - adaptation
+      - prompt
+      - decoding
+      - train.out_dir
+      - eval.splits
+      - eval.llm
+    outs:
+      - ${eval.llm.plans_dir}
+    metrics:
+      - reports/metrics/llm.json:
           cache: false

@@ -9,6 +9,8 @@ defaults:
   - asr: base                         # the recogniser: base | tiny
   - model: smollm2
   - adaptation: lora_gcd
+  - prompt: paper                    # the paper's Fig. 2 prompt | compact (a shorter map)
+  - decoding: default                # how the LLM planner decodes (batching, prefix cache, grammar bounds)
   - train: default
   - eval: default
   - report: default

@@ -16,3 +16,7 @@ split: gpsr2024_seen
 wer: 0.0                         # the noisy eval copy at this level (one of noise.wer_levels); null: the clean split
 out_dir: ${paths.reports}/metrics/eval   # <planner>-<adaptation>/<split>-wer_<level>.json
 plans_dir: ${paths.data}/plans            # the plan files, same layout (.jsonl)
+# stage plan_eval: the trained default model (model + adaptation) on every split's clean commands
+llm:
+  sample: ${profile.sizes.llm_eval}   # split -> sample size (seeded); a split not named, or null: all
+  plans_dir: ${paths.data}/plans

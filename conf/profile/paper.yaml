@@ -15,5 +15,9 @@ profile:
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
     spoken_per_split: 200
+    llm_eval: null          # every example of every split
+train:                      # the paper: up to 50 epochs, early stopping every 50 steps (conf/train/default.yaml)
+  max_epochs: 50
+  eval_every: 50
 asr:
   diverse: true           # as in the paper (Vijayakumar et al. diverse beam search)

@@ -16,3 +16,21 @@ profile:
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
     spoken_per_split: 10
+    llm_eval:               # plan_eval sample per split (null or absent: all); sized for the 60-minute make repro
+      gpsr_train: 20
+      egpsr_train: 20
+      gpsr2024_seen: 40
+      gpsr2024_unseen: 40
+      alfred_train: 20
+      alfred_valid_seen: 40
+      alfred_valid_unseen: 40
+train:                      # a wall-clock budget on the 2-core CPU; lr: see the README (the paper's 2e-4 is too slow here)
+  budget_minutes: 30
+  learning_rate: 1.0e-3
+  lr_scheduler: constant_with_warmup
+  warmup_steps: 5
+  eval_every: 15
+  patience: 4
+  threads: 1                # measured on the shared 2-core machine: 1 torch thread ~2x faster a step than 2, at 1/4 the CPU
+  dev:
+    per_split: 12

@@ -2,7 +2,7 @@
 # A handful of everything: the same code paths as `quick`, in seconds (used by `make test`).
 defaults:
   - override /asr: tiny   # the small recogniser, plain beam search: seconds, not minutes
-
+  - override /model: tiny_random   # the LLM stages run a tiny random Llama: code path, not quality
 profile:
   name: smoke
   sizes:
@@ -18,3 +18,21 @@ profile:
     operator_gpsr2024_seen: 18
     operator_gpsr2024_unseen: 18
     spoken_per_split: 2
+    llm_eval:               # plan_eval sample per split (null or absent: all)
+      gpsr_train: 2
+      egpsr_train: 2
+      gpsr2024_seen: 3
+      gpsr2024_unseen: 3
+      alfred_train: 2
+      alfred_valid_seen: 2
+      alfred_valid_unseen: 2
+train:                      # a few steps on tiny_random: code path, not quality
+  max_steps: 4
+  eval_every: 4             # one dev evaluation (the callback's decisions are unit-tested in tests/training)
+  patience: 2
+  grad_accum: 1
+  limit: 24
+  dev:
+    per_split: 1
+decoding:
+  max_new_tokens: 48        # an untrained model never ends its plan: bound the smoke run's decoding

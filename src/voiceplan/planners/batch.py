@@ -1,6 +1,7 @@
 """Plans a JSONL file of commands one line at a time, so a bad line costs only that line.
 
-Each line is decoded (UTF-8), parsed (strict RFC 8259 JSON) and planned on its own, and each output line
+Each line is decoded (UTF-8) and parsed (strict RFC 8259 JSON) on its own, planned in chunks through the
+planner's batch method (a line that breaks it is replanned alone), and each output line
 is encoded on its own. Every non-blank input line gives exactly one output line, in input order:
 
 - planned:    `{"id", "actions"}`
@@ -21,7 +22,7 @@ from tqdm import tqdm
 
 from voiceplan.io import dumps_strict, loads_strict, open_output, read_bytes
 from voiceplan.limits import Limits, default_limits, truncate
-from voiceplan.planners.base import Planner
+from voiceplan.planners.base import Planner, PlanResult, plan_many
 
 
 class BadLine(ValueError):
@@ -106,22 +107,24 @@ def _unreadable(number: int, reason: str, record: Any = None) -> dict[str, Any]:
     return {"id": _readable_id(record), "actions": [], "reason": f"input line {number}: {reason}", "line": number}
 
 
-def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -> tuple[str, dict[str, Any]]:
-    """(kind, output record) for one non-blank input line; kind is planned, refused or unreadable."""
+def _read_line(raw: bytes | str, number: int,
+               limits: Limits) -> tuple[str, dict[str, Any] | None, dict[str, Any] | None, list[str]]:
+    """(kind, output record or None when it still needs planning, the input record, its hypotheses)."""
     record: Any = None
     try:
         record = _parse(_decode(raw))
         _check_writable(record)
         hyps = hypotheses_of(record)
     except BadLine as exc:
-        return "unreadable", _unreadable(number, str(exc), record)
+        return "unreadable", _unreadable(number, str(exc), record), None, []
     refusal = _over_limit(hyps, limits)
     if refusal is not None:
-        return "refused", {"id": record.get("id"), "actions": [], "reason": refusal}
-    try:
-        result = planner.plan(hyps, record.get("map"))
-    except RecursionError:
-        return "unreadable", _unreadable(number, "JSON nested too deeply", record)
+        return "refused", {"id": record.get("id"), "actions": [], "reason": refusal}, record, hyps
+    return "plan", None, record, hyps
+
+
+def _plan_output(result: PlanResult, record: dict[str, Any], number: int,
+                 limits: Limits) -> tuple[str, dict[str, Any]]:
     out = result.to_record(record.get("id"))
     if "reason" in out:
         out["reason"] = truncate(out["reason"], limits.max_reason_chars)
@@ -132,18 +135,56 @@ def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -
     return ("planned" if out["actions"] else "refused"), out
 
 
+def _plan_chunk(planner: Planner, items: list[tuple[list[str], Any]]) -> list[PlanResult | None]:
+    """The planner's batch method over `items`; a map nested too deeply for it costs only its own line."""
+    try:
+        return list(plan_many(planner, items))
+    except RecursionError:
+        results: list[PlanResult | None] = []
+        for item in items:
+            try:
+                results.append(planner.plan(*item))
+            except RecursionError:
+                results.append(None)
+        return results
+
+
+def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -> tuple[str, dict[str, Any]]:
+    """(kind, output record) for one non-blank input line; kind is planned, refused or unreadable."""
+    kind, out, record, hyps = _read_line(raw, number, limits)
+    if out is not None:
+        return kind, out
+    assert record is not None
+    result = _plan_chunk(planner, [(hyps, record.get("map"))])[0]
+    if result is None:
+        return "unreadable", _unreadable(number, "JSON nested too deeply", record)
+    return _plan_output(result, record, number, limits)
+
+
 def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool = True,
-                 limits: Limits | None = None, summary: BatchSummary | None = None) -> Iterator[dict[str, Any]]:
-    """One output record per non-blank line of `lines` (numbered from 1), counted into `summary`."""
+                 limits: Limits | None = None, summary: BatchSummary | None = None,
+                 chunk: int = 64) -> Iterator[dict[str, Any]]:
+    """One output record per non-blank line of `lines` (numbered from 1), in input order, counted into
+    `summary`; readable lines go to the planner's batch method `chunk` at a time (the LLM batches them)."""
     limits = limits or default_limits()
     summary = summary if summary is not None else BatchSummary()
-    for number, raw in enumerate(tqdm(lines, desc=f"planning ({planner.name})", disable=not progress), 1):
-        if not raw.strip():
-            continue
-        kind, out = plan_line(planner, raw, number, limits)
-        summary.lines += 1
-        setattr(summary, kind, getattr(summary, kind) + 1)
-        yield out
+    numbered = [(number, raw) for number, raw in enumerate(lines, 1) if raw.strip()]
+    with tqdm(total=len(numbered), desc=f"planning ({planner.name})", disable=not progress) as bar:
+        for start in range(0, len(numbered), chunk):
+            read = [(number, *_read_line(raw, number, limits)) for number, raw in numbered[start:start + chunk]]
+            todo = [(hyps, record.get("map")) for _, _, out, record, hyps in read if out is None]
+            results = iter(_plan_chunk(planner, todo))
+            for number, kind, out, record, _ in read:
+                if out is None:
+                    result = next(results)
+                    if result is None:
+                        kind, out = "unreadable", _unreadable(number, "JSON nested too deeply", record)
+                    else:
+                        kind, out = _plan_output(result, record, number, limits)
+                summary.lines += 1
+                setattr(summary, kind, getattr(summary, kind) + 1)
+                yield out
+            bar.update(len(read))
 
 
 def plan_file(planner: Planner, input_path: str | os.PathLike[str], output_path: str | os.PathLike[str],

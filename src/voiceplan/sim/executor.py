@@ -14,7 +14,7 @@ from functools import cached_property
 from typing import Any
 
 from voiceplan.plans.parse import parse_plan
-from voiceplan.plans.schema import FIELDS, OPERATOR, Action, Plan
+from voiceplan.plans.schema import EITHER_OBJECT_OR_PERSON, FIELD_RULES, FIELDS, OPERATOR, Action, Plan
 from voiceplan.sim.compile import CompiledWorld, WorldCache
 from voiceplan.sim.field_rules import EITHER_OBJECT_OR_PERSON, FIELD_RULES
 from voiceplan.sim.net import EMPTY, FACT_PLACES, PLACES, ActionNet, MultiSet, Substitution, build_action_net
