@@ -403,8 +403,7 @@ stages:
           cache: false
 
   # The paper's Fig. 3-5 and reports/results.md from the metrics files above (the paper's own numbers:
-  # src/voiceplan/reporting/paper_results.yaml). When the LLM's plan_eval stage lands, add its
-  # reports/metrics/llm.json to deps (a missing dependency stops `dvc repro`).
+  # src/voiceplan/reporting/paper_results.yaml), the LLM's rows from plan_eval's reports/metrics/llm.json.
   report:
     cmd: python stages/report.py --from-params
     deps:
@@ -422,6 +421,7 @@ stages:
       - reports/metrics/baseline_spoken.json
       - reports/metrics/asr.json
       - reports/metrics/eval
+      - reports/metrics/llm.json
     params:
       - report
       - model.name
