@@ -446,6 +446,8 @@ stages:
           cache: false
     metrics:
       - reports/metrics/paper_comparison.json:
+          cache: false
+
   prepare_model:
     cmd: python stages/prepare_model.py --from-params
     deps:

@@ -77,7 +77,8 @@ def atomic_path(path: str | os.PathLike[str]) -> Iterator[Path]:
             tmp_path.unlink()
 
 
-def _pid_alive(pid: int) -> bool:
+def pid_alive(pid: int) -> bool:
+    """Whether process `pid` exists on this host (a process we may not signal still exists)."""
     try:
         os.kill(pid, 0)
     except ProcessLookupError:
@@ -107,7 +108,7 @@ def remove_stale_temps(*folders: str | os.PathLike[str]) -> list[Path]:
                 old = now - candidate.stat().st_mtime > STALE_TEMP_AGE_S
             except FileNotFoundError:
                 continue
-            if pid is None or old or (int(pid) != os.getpid() and not _pid_alive(int(pid))):
+            if pid is None or old or (int(pid) != os.getpid() and not pid_alive(int(pid))):
                 candidate.unlink(missing_ok=True)
                 removed.append(candidate)
     return removed

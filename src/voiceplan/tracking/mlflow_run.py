@@ -195,16 +195,6 @@ def signals_raise_killed() -> Iterator[None]:
             signal.signal(sig, old)
 
 
-def _pid_alive(pid: int) -> bool:
-    try:
-        os.kill(pid, 0)
-    except ProcessLookupError:
-        return False
-    except PermissionError:
-        return True
-    return True
-
-
 def mark_orphaned_runs(prefix: str = "voiceplan") -> list[str]:
     """Mark KILLED the RUNNING runs (experiments `<prefix>/...`) of this host whose process is gone.
 
@@ -222,7 +212,7 @@ def mark_orphaned_runs(prefix: str = "voiceplan") -> list[str]:
         tags = run.data.tags
         pid = tags.get("voiceplan.pid", "")
         if tags.get("voiceplan.host") == host and pid.isdigit() and int(pid) != os.getpid() \
-                and not _pid_alive(int(pid)):
+                and not pid_alive(int(pid)):
             client.set_terminated(run.info.run_id, status="KILLED")
             marked.append(run.info.run_id)
     return marked
