@@ -1034,7 +1034,7 @@ eval:
       alfred_train: 20
       alfred_valid_seen: 40
       alfred_valid_unseen: 40
-    plans_dir: data/plans
+    plans_dir: data/llm_plans
 report:
   generalization:
   - - gpsr2024_seen

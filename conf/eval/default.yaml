@@ -19,4 +19,4 @@ plans_dir: ${paths.data}/plans            # the plan files, same layout (.jsonl)
 # stage plan_eval: the trained default model (model + adaptation) on every split's clean commands
 llm:
   sample: ${profile.sizes.llm_eval}   # split -> sample size (seeded); a split not named, or null: all
-  plans_dir: ${paths.data}/plans
+  plans_dir: ${paths.data}/llm_plans   # <split>.jsonl (apart from the evaluate points' data/plans/)
