@@ -1027,13 +1027,13 @@ eval:
   plans_dir: data/plans
   llm:
     sample:
-      gpsr_train: 20
-      egpsr_train: 20
-      gpsr2024_seen: 40
-      gpsr2024_unseen: 40
-      alfred_train: 20
-      alfred_valid_seen: 40
-      alfred_valid_unseen: 40
+      gpsr_train: 5
+      egpsr_train: 5
+      gpsr2024_seen: 15
+      gpsr2024_unseen: 15
+      alfred_train: 5
+      alfred_valid_seen: 10
+      alfred_valid_unseen: 10
     plans_dir: data/llm_plans
 report:
   generalization:
@@ -1075,10 +1075,10 @@ profile:
     operator_gpsr2024_unseen: 324
     spoken_per_split: 10
     llm_eval:
-      gpsr_train: 20
-      egpsr_train: 20
-      gpsr2024_seen: 40
-      gpsr2024_unseen: 40
-      alfred_train: 20
-      alfred_valid_seen: 40
-      alfred_valid_unseen: 40
+      gpsr_train: 5
+      egpsr_train: 5
+      gpsr2024_seen: 15
+      gpsr2024_unseen: 15
+      alfred_train: 5
+      alfred_valid_seen: 10
+      alfred_valid_unseen: 10

@@ -16,14 +16,14 @@ profile:
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
     spoken_per_split: 10
-    llm_eval:               # plan_eval sample per split (null or absent: all); sized for the 60-minute make repro
-      gpsr_train: 20
-      egpsr_train: 20
-      gpsr2024_seen: 40
-      gpsr2024_unseen: 40
-      alfred_train: 20
-      alfred_valid_seen: 40
-      alfred_valid_unseen: 40
+    llm_eval:               # plan_eval sample per split (null or absent: all), sized for the 60-minute make repro:
+      gpsr_train: 5         # a dev evaluation of the early model took 8.6 s a command here (it rarely ends its
+      egpsr_train: 5        # plan before decoding.max_new_tokens), so these are small samples: read each SR
+      gpsr2024_seen: 15     # with its n
+      gpsr2024_unseen: 15
+      alfred_train: 5
+      alfred_valid_seen: 10
+      alfred_valid_unseen: 10
 train:                      # a wall-clock budget on the 2-core CPU; lr: see the README (the paper's 2e-4 is too slow here)
   budget_minutes: 30
   learning_rate: 1.0e-3

@@ -24,6 +24,7 @@ from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
+from voiceplan.io import pid_alive
 from voiceplan.paths import project_root, tracking_root
 
 # The one experiment holding every planner's evaluation points (rule and LLM, each adaptation, WER, split).
