@@ -19,7 +19,6 @@ from tqdm import tqdm
 
 from voiceplan.datasets.example import Example
 from voiceplan.plans.parse import PlanError, PlanLike, parse_plan
-from voiceplan.plans.schema import Plan
 from voiceplan.sim.executor import Executor, default_executor
 from voiceplan.sim.goals import GoalResult, check_goals
 from voiceplan.sim.refs import WorldError
