@@ -18,7 +18,7 @@ from repo_copy import copy_checkout
 from voiceplan.io import atomic_path, remove_stale_temps
 from voiceplan.runner.stage import clean_stale_outputs
 
-pytestmark = pytest.mark.xdist_group("kill")  # its own group: sharing "repro" split the smoke module and rebuilt its fixture
+pytestmark = pytest.mark.xdist_group("kill")  # its own group, apart from the smoke repro
 OUTS = ("data/commands", "reports/datasets/commands.json")
 
 
