@@ -392,6 +392,7 @@ stages:
       - src/voiceplan/alfred
       - src/voiceplan/llm
       - src/voiceplan/planners/llm.py
+      - src/voiceplan/pipeline/llm_planning.py
       - data/noisy/${item.split}/wer_${item.wer}.jsonl
     params:
       - eval.out_dir

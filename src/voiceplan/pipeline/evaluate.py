@@ -49,18 +49,18 @@ def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig) -> Planne
     arena = split_arena(cfg, split)
     if cfg.eval.planner == "rule":
         return get_planner("rule", arena)
+    # the same model loading and planner construction as plan_eval (pipeline.llm_planning): the adapter the
+    # `train` stage wrote (train.out_dir), the configured decoding, this point's adaptation (GCD or not)
+    from voiceplan.llm.models import ModelUnavailable, load_model
+    from voiceplan.pipeline.llm_planning import arena_key, llm_planner, plain
+
+    point_cfg = OmegaConf.merge(cfg, {"adaptation": adaptation})
+    adapter = Path(cfg.train.out_dir) if adaptation.get("lora") else None
     try:
-        from voiceplan.llm.models import ModelUnavailable, load_model
-    except ImportError as exc:
-        raise StageError(f"planner {cfg.eval.planner!r} needs voiceplan.llm, which is not installed: {exc}") from exc
-    adapter = Path("models") / f"{cfg.model.name}-{adaptation.name}" if adaptation.get("lora") else None
-    try:
-        loaded = load_model(cfg.model, adapter=adapter)
+        loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(cfg.decoding.dtype))
     except ModelUnavailable as exc:
-        raise StageError(str(exc)) from exc
-    prompt = OmegaConf.to_container(cfg.prompt, resolve=True) if "prompt" in cfg else {}
-    return get_planner(str(cfg.eval.planner), arena, loaded=loaded, gcd=bool(adaptation.get("gcd")),
-                       prompt_cfg=prompt)
+        raise StageError(str(exc)) from None
+    return llm_planner(point_cfg, arena_key(cfg, split), loaded)
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
