@@ -7,7 +7,8 @@ evaluation splits look like.
 
 The dev slice that early stopping watches is a fixed, seeded share of the training *commands*: every copy of
 a dev command (noisy, catastrophic, clean) leaves the training set, so the model is never scored on a command
-it was trained on, and no evaluation split is ever touched.
+it was trained on, and no evaluation split is ever touched (voiceplan.datasets.dev_slice, which the
+retrieval few-shot planner shares).
 """
 from __future__ import annotations
 
@@ -18,14 +19,11 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
+from voiceplan.datasets.dev_slice import CATASTROPHIC_SUFFIX, base_id, choose_dev_ids, partition
 from voiceplan.datasets.example import Example
 
-CATASTROPHIC_SUFFIX = "#catastrophic"
-
-
-def base_id(example_id: str) -> str:
-    """The id of the command an example was made from (a catastrophic copy names its source)."""
-    return example_id.split("#", 1)[0]
+__all__ = ["CATASTROPHIC_SUFFIX", "TrainingData", "base_id", "choose_dev_ids", "clean_copy", "hypotheses_for",
+           "load_training_data", "split_training_data", "to_records"]
 
 
 @dataclass
@@ -48,23 +46,6 @@ def clean_copy(example: Example) -> Example:
     return example.model_copy(update={"hypotheses": None, "noise": None, "id": f"{example.id}#clean"})
 
 
-def choose_dev_ids(examples: Sequence[Example], per_split: int, seed: int) -> list[str]:
-    """`per_split` command ids from each training split, drawn with `seed` (sorted, so the choice is stable).
-
-    Only commands with a non-catastrophic copy are candidates; their catastrophic copies come along.
-    """
-    by_split: dict[str, list[str]] = defaultdict(list)
-    for example in examples:
-        if not example.id.endswith(CATASTROPHIC_SUFFIX):
-            by_split[example.split].append(example.id)
-    rng = random.Random(seed)
-    chosen: list[str] = []
-    for split in sorted(by_split):
-        ids = sorted(set(by_split[split]))
-        chosen.extend(rng.sample(ids, min(per_split, len(ids))))
-    return sorted(chosen)
-
-
 def split_training_data(examples: Sequence[Example], *, dev_per_split: int, seed: int,
                         clean_copies: bool = False, limit: int | None = None) -> TrainingData:
     """Partition `examples` (the noisy training file) into training and dev examples.
@@ -73,9 +54,7 @@ def split_training_data(examples: Sequence[Example], *, dev_per_split: int, seed
     chosen first, so it does not depend on `limit`.
     """
     dev_ids = choose_dev_ids(examples, dev_per_split, seed)
-    held = set(dev_ids)
-    train = [e for e in examples if base_id(e.id) not in held]
-    dev = [e for e in examples if base_id(e.id) in held]
+    train, dev = partition(examples, dev_ids)
     if clean_copies:
         train += [clean_copy(e) for e in train if not e.id.endswith(CATASTROPHIC_SUFFIX)]
     if limit is not None and len(train) > limit:
