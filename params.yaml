@@ -934,6 +934,7 @@ adaptation:
   name: lora_gcd
   lora: true
   gcd: true
+  fewshot: null
 prompt:
   name: paper
   robot_name: Bob
@@ -959,6 +960,7 @@ prompt:
     Answer with the JSON plan {{"actions":[...]}} and nothing else. Answer with an
     empty plan {{"actions":[]}} when the command cannot be understood.'
   environment: 'The following json represents the information you know about the environment:'
+  examples: 'Examples of instructions and their plans:'
   hypotheses: 'The instruction hypotheses are:'
 decoding:
   dtype: auto

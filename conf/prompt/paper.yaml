@@ -15,4 +15,6 @@ system: |-
   Fields: destination is a room, a location or operator; object is an object name, a category, the word object or a variable; person is a name, the word person, operator or a variable; output names a new variable (obj1, person1, count1, info1, ...); text may mention a variable as {{info1}}.
   Answer with the JSON plan {{"actions":[...]}} and nothing else. Answer with an empty plan {{"actions":[]}} when the command cannot be understood.
 environment: "The following json represents the information you know about the environment:"
+# the retrieved examples of the few-shot adaptations (conf/adaptation/fewshot*.yaml), after the map
+examples: "Examples of instructions and their plans:"
 hypotheses: "The instruction hypotheses are:"

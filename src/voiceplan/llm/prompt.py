@@ -2,8 +2,9 @@
 
 One function renders the prompt for training and for planning, so the model is asked at inference exactly as
 it was taught. Layout: a system message (the robot's role, the executor's actions and fields, the answer
-rules), then the user message (the semantic map, then the numbered hypotheses). What every command of an
-arena shares comes first, so its KV cache can be computed once (voiceplan.llm.decoding).
+rules), then the user message (the semantic map, the retrieved examples of the few-shot adaptations, then
+the numbered hypotheses). What every command of an arena shares comes first, so its KV cache can be computed
+once (voiceplan.llm.decoding).
 
 Input is bounded before it reaches the model: at most `max_hypotheses` hypotheses of at most
 `max_hypothesis_chars` characters each, on one line, with the tokenizer's special tokens (`<|im_end|>`, ...)
@@ -20,6 +21,8 @@ from typing import Any
 from voiceplan.plans.schema import FIELD_RULES, FIELDS, Plan
 
 _SPACE = re.compile(r"\s+")
+# prompt settings only inference renders: the training prompt has no examples, so they do not shape training
+INFERENCE_ONLY_KEYS = ("examples",)
 
 
 def actions_text() -> str:
@@ -95,25 +98,36 @@ def _defuse(text: str, tokenizer: Any) -> str:
     return text
 
 
+def plan_text(plan: Plan) -> str:
+    """A plan as the model writes it: compact JSON (no spaces: fewest tokens; the grammar emits the same)."""
+    return json.dumps(plan.to_dict(), ensure_ascii=False, separators=(",", ":"))
+
+
+def shots_text(shots: Sequence[tuple[str, Plan]], prompt_cfg: Mapping[str, Any], tokenizer: Any = None) -> str:
+    """In-context examples (voiceplan.llm.fewshot): the heading `examples`, then `<command> -> <plan JSON>` a line."""
+    lines = (f"{_defuse(_SPACE.sub(' ', command).strip(), tokenizer)} -> {plan_text(plan)}"
+             for command, plan in shots)
+    return "\n".join([str(prompt_cfg["examples"]), *lines])
+
+
 def messages(hypotheses: Sequence[str], semantic_map: Mapping[str, Any] | None,
-             prompt_cfg: Mapping[str, Any], tokenizer: Any = None) -> list[dict[str, str]]:
+             prompt_cfg: Mapping[str, Any], tokenizer: Any = None,
+             shots: Sequence[tuple[str, Plan]] | None = None) -> list[dict[str, str]]:
+    """System text, then the user turn: map, the examples when there are `shots` (after the map, so the shared
+    prompt start is unchanged), the numbered hypotheses."""
     hyps = bound_hypotheses(hypotheses, prompt_cfg).hypotheses or [""]
     numbered = "\n".join(f"{i}. {_defuse(h, tokenizer)}" for i, h in enumerate(hyps))
+    examples = f"{shots_text(shots, prompt_cfg, tokenizer)}\n" if shots else ""
     user = (f"{prompt_cfg['environment']}\n{map_text(semantic_map, prompt_cfg.get('map_format', 'json'))}\n"
-            f"{prompt_cfg['hypotheses']}\n{numbered}")
+            f"{examples}{prompt_cfg['hypotheses']}\n{numbered}")
     return [{"role": "system", "content": system_text(prompt_cfg)}, {"role": "user", "content": user}]
 
 
 def render_prompt(tokenizer: Any, hypotheses: list[str], semantic_map: Mapping[str, Any] | None,
-                  prompt_cfg: Mapping[str, Any]) -> str:
+                  prompt_cfg: Mapping[str, Any], shots: Sequence[tuple[str, Plan]] | None = None) -> str:
     """The chat-templated prompt, ending where the assistant's answer starts (add_generation_prompt=True)."""
-    return tokenizer.apply_chat_template(messages(hypotheses, semantic_map, prompt_cfg, tokenizer),
+    return tokenizer.apply_chat_template(messages(hypotheses, semantic_map, prompt_cfg, tokenizer, shots),
                                          tokenize=False, add_generation_prompt=True)
-
-
-def plan_text(plan: Plan) -> str:
-    """A plan as the model writes it: compact JSON (no spaces: fewest tokens; the grammar emits the same)."""
-    return json.dumps(plan.to_dict(), ensure_ascii=False, separators=(",", ":"))
 
 
 _MARK = "\x00PLAN\x00"

@@ -26,9 +26,13 @@ TRAINING_FILE = "training.json"
 
 
 def training_settings(cfg: DictConfig, data_digest: str) -> dict[str, Any]:
-    """Everything that shapes the run (a checkpoint made under other settings is not resumed)."""
+    """Everything that shapes the run (a checkpoint made under other settings is not resumed); prompt text that
+    training never renders (the few-shot examples' heading) does not."""
+    from voiceplan.llm.prompt import INFERENCE_ONLY_KEYS
+
     train = {k: v for k, v in plain(cfg.train).items() if k not in ("work_dir", "out_dir", "budget_minutes")}
-    return {"train": train, "model": plain(cfg.model), "prompt": plain(cfg.prompt), "seed": int(cfg.seed),
+    prompt = {k: v for k, v in plain(cfg.prompt).items() if k not in INFERENCE_ONLY_KEYS}
+    return {"train": train, "model": plain(cfg.model), "prompt": prompt, "seed": int(cfg.seed),
             "gcd": bool(cfg.adaptation.gcd), "decoding": plain(cfg.decoding), "data": data_digest}
 
 

@@ -43,9 +43,17 @@ def register(sub: argparse._SubParsersAction) -> None:
     llm = p.add_argument_group("--planner llm (defaults: the pipeline's prepared model and trained adapter)")
     llm.add_argument("--model", help="a prepared model folder (default: models/<model.name>, stage prepare_model)")
     llm.add_argument("--adapter", help="a LoRA adapter folder (default: the trained one when the adaptation uses LoRA)")
-    llm.add_argument("--adaptation", choices=("none", "gcd", "lora", "lora_gcd"),
-                     help="LoRA and/or grammar-constrained decoding (default: the pipeline's, lora_gcd)")
+    llm.add_argument("--adaptation", choices=adaptations(),
+                     help="LoRA, grammar-constrained decoding and/or retrieved examples (conf/adaptation; "
+                          "default: the pipeline's, lora_gcd)")
     p.set_defaults(func=run)
+
+
+def adaptations() -> list[str]:
+    """The adaptations conf/adaptation defines (none, gcd, lora, lora_gcd, fewshot, fewshot_gcd)."""
+    from voiceplan.paths import conf_dir
+
+    return sorted(p.stem for p in (conf_dir() / "adaptation").glob("*.yaml"))
 
 
 def make_planner(args: argparse.Namespace, arena: Any) -> Any:

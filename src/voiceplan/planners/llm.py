@@ -1,8 +1,10 @@
 """LLMPlanner: the `llm` entry of voiceplan.planners (hypotheses + semantic map -> the model's JSON plan).
 
-The prompt is the paper's (voiceplan.llm.prompt); with `gcd` the answer is constrained to the arena's plan
-grammar (voiceplan.llm.grammar), so it always parses and names only known things; without it, an answer
-that is not a plan becomes the empty plan with reason "unparseable: ..." and is scored `invalid`.
+The prompt is the paper's (voiceplan.llm.prompt), with a `retriever` also the `shots` training commands most
+like the first hypothesis and their plans (the few-shot adaptations, voiceplan.llm.fewshot); with `gcd` the
+answer is constrained to the arena's plan grammar (voiceplan.llm.grammar), so it always parses and names only
+known things; without it, an answer that is not a plan becomes the empty plan with reason "unparseable: ..."
+and is scored `invalid`.
 Commands are planned in batches sorted by prompt length, the shared prompt start read once
 (voiceplan.llm.decoding).
 """
@@ -14,6 +16,7 @@ from typing import Any
 
 from voiceplan.arenas.model import Arena
 from voiceplan.llm.decoding import Decoder, common_prefix
+from voiceplan.llm.fewshot import Retriever, Shot, fewshot_k, retriever_for
 from voiceplan.llm.models import LoadedModel
 from voiceplan.llm.prompt import bound_hypotheses, end_of_turn, render_prompt
 from voiceplan.planners.base import PlanResult
@@ -29,8 +32,11 @@ class LLMPlanner:
 
     def __init__(self, arena: Arena | None, *, loaded: LoadedModel, gcd: bool, prompt_cfg: Mapping[str, Any],
                  max_new_tokens: int = 192, batch_size: int = 16, prefix_cache: bool = True,
-                 fast_forward: bool = False, grammar: Mapping[str, Any] | None = None) -> None:
+                 fast_forward: bool = False, grammar: Mapping[str, Any] | None = None,
+                 retriever: Retriever | None = None, shots: int = 0) -> None:
         self.arena = arena
+        self.retriever = retriever
+        self.shots = max(0, int(shots)) if retriever is not None else 0
         self.loaded = loaded
         self.gcd = gcd
         self.prompt_cfg = dict(prompt_cfg)
@@ -45,8 +51,17 @@ class LLMPlanner:
             self.grammar = grammar_for(arena, loaded.model, tok, grammar)
         self.shared_prefix = shared_prompt_prefix(tok, self.prompt_cfg)
 
+    def examples_for(self, hypotheses: list[str]) -> list[Shot]:
+        """The in-context examples for a command: the shots nearest its first hypothesis (as the model sees it:
+        bounded), none without a retriever."""
+        if not self.shots or self.retriever is None:
+            return []
+        hyps = bound_hypotheses(hypotheses, self.prompt_cfg).hypotheses
+        return self.retriever.nearest(hyps[0] if hyps else "", self.shots)
+
     def prompt_ids(self, hypotheses: list[str], semantic_map: Mapping[str, Any] | None) -> list[int]:
-        text = render_prompt(self.loaded.tokenizer, hypotheses, semantic_map, self.prompt_cfg)
+        text = render_prompt(self.loaded.tokenizer, hypotheses, semantic_map, self.prompt_cfg,
+                             shots=self.examples_for(hypotheses))
         return self.loaded.tokenizer(text, add_special_tokens=False)["input_ids"]
 
     def plan(self, hypotheses: list[str], semantic_map: Mapping[str, Any] | None = None) -> PlanResult:
@@ -143,8 +158,9 @@ def _conf_group(group: str, name: str) -> dict[str, Any]:
 def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter: str | Path | None = None,
                 adaptation: str | None = None, cfg: Any = None, **overrides: Any) -> LLMPlanner:
     """An LLMPlanner as the pipeline would build it: the prepared default model (models/<model.name>), the
-    trained adapter when the adaptation uses LoRA (train.out_dir), GCD when it uses GCD. `model` (a prepared
-    checkpoint folder) and `adapter` override those; a missing one raises ModelUnavailable naming its stage."""
+    trained adapter when the adaptation uses LoRA (train.out_dir), GCD when it uses GCD, retrieved examples
+    from the training set (train.data) when it has a `fewshot` block. `model` (a prepared checkpoint folder)
+    and `adapter` override those; a missing one raises ModelUnavailable naming its stage."""
     from omegaconf import OmegaConf
 
     from voiceplan.llm.models import load_model
@@ -160,6 +176,8 @@ def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter
     decoding = OmegaConf.to_container(cfg.decoding, resolve=True) if "decoding" in cfg else {}
     decoding.update(overrides)
     use_threads(decoding.get("threads"))
+    fewshot = adapt.get("fewshot")
+    retriever = retriever_for(fewshot, OmegaConf.to_container(cfg.train, resolve=True)) if fewshot else None
     loaded = load_model(model_cfg, adapter=adapter, dtype=str(decoding.get("dtype", "auto")))
     return LLMPlanner(arena, loaded=loaded, gcd=bool(adapt.get("gcd")),
                       prompt_cfg=OmegaConf.to_container(cfg.prompt, resolve=True),
@@ -167,4 +185,4 @@ def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter
                       batch_size=int(decoding.get("batch_size", 16)),
                       prefix_cache=bool(decoding.get("prefix_cache", True)),
                       fast_forward=bool(decoding.get("fast_forward", False)),
-                      grammar=decoding.get("grammar"))
+                      grammar=decoding.get("grammar"), retriever=retriever, shots=fewshot_k(fewshot))
