@@ -223,10 +223,21 @@ stages:
       - src/voiceplan/alfred
       - src/voiceplan/llm
       - src/voiceplan/planners/llm.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/pipeline/llm_planning.py
       - data/operator
+      - models/${model.name}
+      - ${train.out_dir}
     params:
       - eval.operator_splits
       - eval.operator_planners
+      - eval.operator_llm_sample
+      - seed
+      - model
+      - adaptation
+      - prompt
+      - decoding
+      - train.out_dir
     metrics:
       - reports/metrics/operator.json:
           cache: false
@@ -257,6 +268,7 @@ stages:
       - src/voiceplan/world
       - data/commands
       - data/alfred
+      - data/operator
     params:
       - seed
       - noise
@@ -553,4 +565,109 @@ stages:
       - ${eval.llm.plans_dir}
     metrics:
       - reports/metrics/llm.json:
+          cache: false
+
+  # The LLM's points of the same `evaluate` script (Fig. 4 and Fig. 5): the untrained model's adaptations
+  # (none, GCD, retrieval few-shot with and without GCD) on the clean-equivalent WER 0 copies, and the trained
+  # adapter's (lora, lora_gcd) over every WER level. Two matrices, so a new adapter reruns only its points.
+  evaluate_untrained:
+    matrix:
+      adaptation: ${eval.untrained_adaptations}
+      split: ${noise.eval_splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=llm eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.wer=0.0
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/language
+      - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
+      - src/voiceplan/alfred
+      - src/voiceplan/llm
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - conf/adaptation/${item.adaptation}.yaml
+      - data/noisy/${item.split}/wer_0.0.jsonl
+      - data/noisy/train.jsonl
+      - models/${model.name}
+    params:
+      - seed
+      - model
+      - prompt
+      - decoding
+      - train.data
+      - train.dev
+      - eval.llm_point_sample
+      - eval.out_dir
+      - eval.plans_dir
+    outs:
+      - data/plans/llm-${item.adaptation}/${item.split}-wer_0.0.jsonl
+    metrics:
+      - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_0.0.json:
+          cache: false
+
+  evaluate_trained:
+    matrix:
+      adaptation: ${eval.trained_adaptations}
+      split: ${noise.eval_splits}
+      wer: ${noise.wer_levels}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=llm eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.wer=${item.wer}
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/language
+      - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
+      - src/voiceplan/alfred
+      - src/voiceplan/llm
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - conf/adaptation/${item.adaptation}.yaml
+      - data/noisy/${item.split}/wer_${item.wer}.jsonl
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - model
+      - prompt
+      - decoding
+      - train.out_dir
+      - eval.llm_point_sample
+      - eval.out_dir
+      - eval.plans_dir
+    outs:
+      - data/plans/llm-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
+    metrics:
+      - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_${item.wer}.json:
           cache: false

@@ -814,6 +814,8 @@ splits:
   operator:
   - operator_gpsr2018
   - operator_robocup2024
+  augment:
+  - operator_train
 data:
   commands:
     splits:
@@ -889,6 +891,8 @@ noise:
   - gpsr_train
   - egpsr_train
   - alfred_train
+  augment_splits:
+  - operator_train
   train_wer: 0.1
   n_hypotheses: 4
   catastrophic_train: 689
@@ -935,9 +939,9 @@ adaptation:
   lora: true
   gcd: true
 prompt:
-  name: paper
+  name: compact
   robot_name: Bob
-  map_format: json
+  map_format: compact
   max_hypotheses: 4
   max_hypothesis_chars: 300
   system: 'You are {robot_name}, a robot designed to execute general tasks based on
@@ -958,8 +962,10 @@ prompt:
 
     Answer with the JSON plan {{"actions":[...]}} and nothing else. Answer with an
     empty plan {{"actions":[]}} when the command cannot be understood.'
-  environment: 'The following json represents the information you know about the environment:'
+  environment: 'What you know about the environment (room: surface ~distance [objects
+    on it]; locations):'
   hypotheses: 'The instruction hypotheses are:'
+  examples: 'Examples of instructions and their plans:'
 decoding:
   dtype: auto
   threads: null
@@ -986,18 +992,19 @@ train:
   max_length: 1536
   gradient_checkpointing: auto
   dtype: auto
-  threads: 1
-  eval_every: 15
+  threads: null
+  eval_every: 25
   patience: 4
   min_delta: 0.0
   max_epochs: 50
   max_steps: null
-  budget_minutes: 30
+  budget_minutes: 26
   data: data/noisy/train.jsonl
   clean_copies: false
   limit: null
+  exclude_splits: []
   dev:
-    per_split: 12
+    per_split: 8
     seed: 0
   work_dir: checkpoints/smollm2-135m-lora
   out_dir: models/smollm2-135m-lora
@@ -1019,10 +1026,21 @@ eval:
   - operator_robocup2024
   operator_planners:
   - rule
+  - llm
+  operator_llm_sample: 24
   planner: rule
+  untrained_adaptations:
+  - none
+  - gcd
+  - fewshot
+  - fewshot_gcd
+  trained_adaptations:
+  - lora
+  - lora_gcd
   adaptation: lora_gcd
   split: gpsr2024_seen
   wer: 0.0
+  llm_point_sample: 8
   out_dir: reports/metrics/eval
   plans_dir: data/plans
   llm:
@@ -1074,6 +1092,8 @@ profile:
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
     spoken_per_split: 10
+    llm_point: 8
+    llm_operator: 24
     llm_eval:
       gpsr_train: 5
       egpsr_train: 5

@@ -2,6 +2,7 @@
 wer_levels: [0.0, 0.1, 0.2, 0.3, 0.5, 0.7, 1.0]   # eval copies of `eval_splits` at each level
 eval_splits: ${splits.test}
 train_splits: ${splits.train}
+augment_splits: ${splits.augment}                 # paraphrased training commands, noised like train_splits
 train_wer: 0.1                                    # simple errors in the training data
 n_hypotheses: 4
 catastrophic_train: ${profile.sizes.catastrophic_train}   # training examples that must yield the empty plan

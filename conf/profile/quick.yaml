@@ -1,6 +1,8 @@
 # @package _global_
 # The CPU default behind `make repro`: full-size command generation and ALFRED conversion (cheap),
 # and small budgets for the expensive LLM stages.
+defaults:
+  - override /prompt: compact   # 618 prompt tokens an example against the JSON map's 757 (SmolLM2): 17 % fewer a step
 profile:
   name: quick
   sizes:
@@ -16,6 +18,8 @@ profile:
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
     spoken_per_split: 10
+    llm_point: 8            # commands per LLM point of the evaluate_* matrices (null: all)
+    llm_operator: 24         # commands per operator split for the LLM (evaluate_operator; null: all)
     llm_eval:               # plan_eval sample per split (null or absent: all), sized for the 60-minute make repro:
       gpsr_train: 5         # a dev evaluation of the early model took 8.6 s a command here (it rarely ends its
       egpsr_train: 5        # plan before decoding.max_new_tokens), so these are small samples: read each SR
@@ -25,12 +29,12 @@ profile:
       alfred_valid_seen: 10
       alfred_valid_unseen: 10
 train:                      # a wall-clock budget on the 2-core CPU; lr: see the README (the paper's 2e-4 is too slow here)
-  budget_minutes: 30
+  budget_minutes: 26
   learning_rate: 1.0e-3
   lr_scheduler: constant_with_warmup
   warmup_steps: 5
-  eval_every: 15
+  eval_every: 25
   patience: 4
-  threads: 1                # measured on the shared 2-core machine: 1 torch thread ~2x faster a step than 2, at 1/4 the CPU
+  threads: null             # torch default (all cores): 12.8 s a step with 2 threads, 21 s with 1, on an idle 2-core machine
   dev:
-    per_split: 12
+    per_split: 8

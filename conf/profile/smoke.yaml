@@ -18,6 +18,8 @@ profile:
     operator_gpsr2024_seen: 18
     operator_gpsr2024_unseen: 18
     spoken_per_split: 2
+    llm_point: 2            # commands per LLM point of the evaluate_* matrices (null: all)
+    llm_operator: 3         # commands per operator split for the LLM (evaluate_operator; null: all)
     llm_eval:               # plan_eval sample per split (null or absent: all)
       gpsr_train: 2
       egpsr_train: 2
@@ -36,3 +38,8 @@ train:                      # a few steps on tiny_random: code path, not quality
     per_split: 1
 decoding:
   max_new_tokens: 48        # an untrained model never ends its plan: bound the smoke run's decoding
+noise:
+  wer_levels: [0.0, 0.3]    # two levels: the matrices' wiring, in a fraction of the points
+eval:
+  untrained_adaptations: [none, fewshot_gcd]   # one point without and one with GCD (+ retrieval)
+  trained_adaptations: [lora_gcd]

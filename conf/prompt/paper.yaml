@@ -16,3 +16,4 @@ system: |-
   Answer with the JSON plan {{"actions":[...]}} and nothing else. Answer with an empty plan {{"actions":[]}} when the command cannot be understood.
 environment: "The following json represents the information you know about the environment:"
 hypotheses: "The instruction hypotheses are:"
+examples: "Examples of instructions and their plans:"   # the few-shot adaptations' retrieved examples

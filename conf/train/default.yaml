@@ -27,6 +27,8 @@ budget_minutes: null           # wall-clock budget for training (evaluations inc
 data: ${noise.out_dir}/train.jsonl
 clean_copies: false            # true: also each clean command as a single hypothesis (what clean eval splits look like)
 limit: null                    # a seeded sample of this many training examples; null: all
+exclude_splits: []             # splits of the training file left out, e.g. [operator_train]: the model without
+                               # the operator paraphrases (issue 10's before/after comparison, same budget)
 dev:
   per_split: 20                # dev commands held out of each training split (all their copies leave training)
   seed: ${seed}

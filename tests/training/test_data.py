@@ -23,7 +23,8 @@ def test_dev_slice_never_touches_an_eval_split(noisy_train, root):
     import yaml
 
     params = yaml.safe_load((root / "params.yaml").read_text())
-    train_splits = set(params["noise"]["train_splits"])
+    train_splits = set(params["noise"]["train_splits"]) | set(params["noise"]["augment_splits"])
+    assert "operator_train" in train_splits and not train_splits & set(params["eval"]["operator_splits"])
     held_out = set(params["eval"]["splits"]) - train_splits
     assert held_out >= {"gpsr2024_seen", "gpsr2024_unseen", "alfred_valid_seen", "alfred_valid_unseen"}
     data = split_training_data(noisy_train, dev_per_split=3, seed=0)
@@ -62,3 +63,10 @@ def test_records_are_the_inference_prompt_and_the_plan(noisy_train, tiny, prompt
         plan = parse_plan(json.loads(record["completion"].removesuffix("<|im_end|>")))
         assert plan == example.plan
     assert records[-1]["completion"] == '{"actions":[]}<|im_end|>'
+
+
+def test_excluded_splits_leave_training_and_dev(noisy_train):
+    data = split_training_data(noisy_train, dev_per_split=3, seed=0, exclude_splits=["egpsr_train"])
+    assert {e.split for e in data.train} | {e.split for e in data.dev} == {"gpsr_train"}
+    kept = [e for e in noisy_train if e.split == "gpsr_train"]
+    assert len(data.train) + len(data.dev) == len(kept)

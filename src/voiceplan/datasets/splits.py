@@ -2,6 +2,8 @@
 every evaluation finds a split's data here, from the composed config."""
 from __future__ import annotations
 
+import random
+from collections.abc import Sequence
 from pathlib import Path
 
 from omegaconf import DictConfig
@@ -45,3 +47,15 @@ def split_arena(cfg: DictConfig, split: str):
 def spoken_path(cfg: DictConfig, split: str) -> Path:
     """The spoken sample of `split` (synthesised, then recognised: the spoken stage's output)."""
     return Path(cfg.noise.spoken.out_dir) / f"{split}.jsonl"
+
+
+def sample_examples(examples: Sequence[Example], size: int | None, seed: int, split: str) -> list[Example]:
+    """A seeded sample of `size` examples in file order (all of them when `size` is null or larger).
+
+    The draw depends only on the seed and the split's name, so plan_eval and every LLM evaluation point of
+    a split (each WER copy keeps its clean split's order) score the same commands and compare directly."""
+    if size is None or size >= len(examples):
+        return list(examples)
+    rng = random.Random(f"{seed}/plan_eval/{split}")
+    keep = set(rng.sample(range(len(examples)), int(size)))
+    return [e for i, e in enumerate(examples) if i in keep]

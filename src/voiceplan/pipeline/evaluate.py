@@ -14,7 +14,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.evaluation import EvalPoint, evaluate_planner
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.datasets.splits import load_examples, split_arena
+from voiceplan.datasets.splits import load_examples, sample_examples, split_arena
 from voiceplan.paths import project_root
 from voiceplan.runner.stage import StageError
 from voiceplan.planners import Planner, get_planner
@@ -43,19 +43,25 @@ def adaptation_config(cfg: DictConfig) -> DictConfig:
     return OmegaConf.load(path)
 
 
-def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig) -> Planner:
+def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig, planner_name: str | None = None) -> Planner:
     """The rule parser has no adaptation; the LLM planner loads the model (and the adapter the `train`
-    stage made for a LoRA adaptation) and decodes with or without the grammar."""
+    stage made for a LoRA adaptation) and decodes with or without the grammar. `planner_name` defaults to
+    `eval.planner`."""
     arena = split_arena(cfg, split)
-    if cfg.eval.planner == "rule":
+    if (planner_name or cfg.eval.planner) == "rule":
         return get_planner("rule", arena)
     # the same model loading and planner construction as plan_eval (pipeline.llm_planning): the adapter the
     # `train` stage wrote (train.out_dir), the configured decoding, this point's adaptation (GCD or not)
     from voiceplan.llm.models import ModelUnavailable, load_model
     from voiceplan.pipeline.llm_planning import arena_key, llm_planner, plain
+    from voiceplan.planners.llm import use_threads
+
+    use_threads(cfg.decoding.get("threads"))
 
     point_cfg = OmegaConf.merge(cfg, {"adaptation": adaptation})
     adapter = Path(cfg.train.out_dir) if adaptation.get("lora") else None
+    if adapter is not None and not (adapter / "adapter_config.json").exists():
+        raise StageError(f"no trained adapter in {adapter}: run `dvc repro train` first")
     try:
         loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(cfg.decoding.dtype))
     except ModelUnavailable as exc:
@@ -74,6 +80,8 @@ def run(cfg: DictConfig) -> dict[str, Any]:
     if not Path(path).exists():
         raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / inject_noise make it)")
     examples = load_examples(path)
+    if planner_name != "rule":   # an LLM point plans a seeded sample (the profile's size), the rule parser all
+        examples = sample_examples(examples, cfg.eval.get("llm_point_sample"), int(cfg.seed), split)
     name = point_name(planner_name, str(adaptation.name), split, wer)
     values = ("none" if planner_name == "rule" else str(cfg.model.name), planner_name, str(adaptation.name),
               "clean" if wer is None else wer, split, len(examples))

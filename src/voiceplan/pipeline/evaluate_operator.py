@@ -1,7 +1,8 @@
 """Stage `evaluate_operator`: each planner in `eval.operator_planners` on the held-out operator splits.
 
 reports/metrics/operator.json is {planner: {split: {n, sr, gc, ec, empty, sr_or_empty, action_success,
-by_task_type: {...}, by_source: {...}}}}, so the LLM planner becomes one more key when it is listed in conf.
+by_task_type: {...}, by_source: {...}}}}: the rule parser on every command, the LLM planner (the trained default:
+model, adapter, GCD) on a seeded sample per split (`eval.operator_llm_sample`), the same commands each run.
 """
 from __future__ import annotations
 
@@ -13,7 +14,8 @@ from omegaconf import DictConfig
 from voiceplan.datasets.example import Example
 from voiceplan.evaluation import REPORTED, evaluate_planner
 from voiceplan.io import write_json
-from voiceplan.datasets.splits import dataset_path, load_examples, split_arena
+from voiceplan.datasets.splits import dataset_path, load_examples, sample_examples, split_arena
+from voiceplan.pipeline.evaluate import build_planner
 from voiceplan.planners import get_planner
 from voiceplan.reporting.tables import markdown_table, write_markdown
 from voiceplan.runner.stage import StageError
@@ -46,9 +48,13 @@ def _run(cfg: DictConfig) -> dict[str, Any]:
         for name in planners:
             results[name] = {}
             for split in splits:
-                planner = get_planner(name, split_arena(cfg, split))
-                _, metrics = evaluate_planner(planner, _family_task_types(load_examples(dataset_path(cfg, split))),
-                                              desc=f"{name} {split}")
+                examples = load_examples(dataset_path(cfg, split))
+                if name == "rule":
+                    planner = get_planner(name, split_arena(cfg, split))
+                else:   # the trained default (model + adaptation), built as every LLM stage builds it
+                    planner = build_planner(cfg, split, cfg.adaptation, planner_name=name)
+                    examples = sample_examples(examples, cfg.eval.get("operator_llm_sample"), int(cfg.seed), split)
+                _, metrics = evaluate_planner(planner, _family_task_types(examples), desc=f"{name} {split}")
                 results[name][split] = {
                     **_summary(metrics["overall"]),
                     "by_task_type": {t: _summary(m) for t, m in metrics["by_task_type"].items()},

@@ -1,4 +1,5 @@
-"""Stage `inject_noise`: eval copies at every WER level, and the noisy training set."""
+"""Stage `inject_noise`: eval copies at every WER level, and the noisy training set (the training splits, their
+catastrophic copies and the operator paraphrases of `noise.augment_splits`)."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -30,11 +31,17 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         train = [e for split in spec.train_splits for e in load_examples(dataset_path(cfg, split))]
         noisy_train = model.noisy_copy(train, float(spec.train_wer), int(cfg.seed))
         catastrophic = model.catastrophic_examples(train, int(spec.catastrophic_train), int(cfg.seed))
-        write_jsonl(Path(spec.out_dir) / "train.jsonl", (e.to_record() for e in [*noisy_train, *catastrophic]))
+        # the paraphrases (issue 10: commands as people say them) get the same ASR noise; they come last, so
+        # the generated examples and the catastrophic ones are what they were without them
+        paraphrases = [e for split in spec.get("augment_splits") or []
+                       for e in load_examples(dataset_path(cfg, split))]
+        noisy_paraphrases = model.noisy_copy(paraphrases, float(spec.train_wer), int(cfg.seed))
+        write_jsonl(Path(spec.out_dir) / "train.jsonl",
+                    (e.to_record() for e in [*noisy_train, *catastrophic, *noisy_paraphrases]))
         summary = noise_summary(noisy_train)
         metrics["train"] = {"wer_target": summary["wer_target"], "wer_realised": summary["wer_realised"],
                             "wer_first": summary["wer_first"], "n": len(noisy_train),
-                            "catastrophic": len(catastrophic)}
+                            "catastrophic": len(catastrophic), "paraphrases": len(noisy_paraphrases)}
         out = Path(cfg.paths.reports) / "metrics" / "noise.json"
         write_json(out, metrics)
         run_log.metrics_from(metrics)

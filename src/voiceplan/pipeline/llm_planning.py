@@ -19,6 +19,10 @@ def arena_key(cfg: DictConfig, split: str) -> str:
     """Which arena a split's commands live in (`seen`, `unseen`), or `alfred` (each scene its own world)."""
     if split in cfg.data.commands.splits:
         return str(cfg.data.commands.splits[split].arena)
+    if split in cfg.data.operator.eval_splits:
+        return str(cfg.data.operator.eval_splits[split].arena)
+    if split == cfg.data.operator.train.split:
+        return str(cfg.data.operator.train.arena)
     return "alfred"
 
 

@@ -7,30 +7,18 @@ sampled (seeded) to the profile's size, so `quick` fits its time budget.
 """
 from __future__ import annotations
 
-import random
-from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
 from omegaconf import DictConfig
 
-from voiceplan.datasets.example import Example
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.datasets.splits import dataset_path, load_examples
+from voiceplan.datasets.splits import dataset_path, load_examples, sample_examples
 from voiceplan.runner.stage import StageError
 from voiceplan.pipeline.llm_planning import arena_key, llm_planner, plain
 from voiceplan.tracking import tracked_run
 
 REPORTED = ("n", "sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_empty")
-
-
-def sample(examples: Sequence[Example], size: int | None, seed: int, split: str) -> list[Example]:
-    """A seeded sample of `size` examples in file order (all of them when `size` is null or larger)."""
-    if size is None or size >= len(examples):
-        return list(examples)
-    rng = random.Random(f"{seed}/plan_eval/{split}")
-    keep = set(rng.sample(range(len(examples)), int(size)))
-    return [e for i, e in enumerate(examples) if i in keep]
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
@@ -56,7 +44,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         planners: dict[str, Any] = {}
         sizes = plain(spec.sample) or {}
         for split in cfg.eval.splits:
-            examples = sample(load_examples(dataset_path(cfg, split)), sizes.get(split), int(cfg.seed), split)
+            examples = sample_examples(load_examples(dataset_path(cfg, split)), sizes.get(split), int(cfg.seed), split)
             key = arena_key(cfg, split)
             if key not in planners:
                 planners[key] = llm_planner(cfg, key, loaded)

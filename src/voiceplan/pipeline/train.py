@@ -64,7 +64,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
     try:
         data = load_training_data(cfg.train.data, dev_per_split=int(cfg.train.dev.per_split),
                                   seed=int(cfg.train.dev.seed), clean_copies=bool(cfg.train.clean_copies),
-                                  limit=cfg.train.limit)
+                                  limit=cfg.train.limit, exclude_splits=list(cfg.train.get("exclude_splits") or []))
     except FileNotFoundError as exc:
         raise StageError(str(exc)) from None
     if spec.threads:

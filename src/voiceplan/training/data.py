@@ -1,7 +1,8 @@
 """Training records for the LLM planner: examples -> prompt/completion pairs, and the early-stopping dev slice.
 
 The training set is the paper's: the training splits (`noise.train_splits`) at 10 % WER with four hypotheses
-plus the catastrophic examples whose plan is empty, both in `data/noisy/train.jsonl` (stage inject_noise);
+plus the catastrophic examples whose plan is empty, both in `data/noisy/train.jsonl` (stage inject_noise),
+and beyond the paper the operator paraphrases of the training commands (`noise.augment_splits`, same noise);
 optionally also the clean commands as a single hypothesis (`train.clean_copies`), which is what the clean
 evaluation splits look like.
 
@@ -66,12 +67,16 @@ def choose_dev_ids(examples: Sequence[Example], per_split: int, seed: int) -> li
 
 
 def split_training_data(examples: Sequence[Example], *, dev_per_split: int, seed: int,
-                        clean_copies: bool = False, limit: int | None = None) -> TrainingData:
+                        clean_copies: bool = False, limit: int | None = None,
+                        exclude_splits: Sequence[str] = ()) -> TrainingData:
     """Partition `examples` (the noisy training file) into training and dev examples.
 
     `limit` keeps a seeded sample of that many training examples (tests and tiny profiles); the dev slice is
-    chosen first, so it does not depend on `limit`.
+    chosen first, so it does not depend on `limit`. `exclude_splits` drops those splits' examples before
+    anything else (a model trained without, say, the operator paraphrases).
     """
+    excluded = set(exclude_splits)
+    examples = [e for e in examples if e.split not in excluded]
     dev_ids = choose_dev_ids(examples, dev_per_split, seed)
     held = set(dev_ids)
     train = [e for e in examples if base_id(e.id) not in held]
@@ -106,11 +111,11 @@ def to_records(examples: Sequence[Example], tokenizer: Any, prompt_cfg: Mapping[
 
 
 def load_training_data(path: str | Path, *, dev_per_split: int, seed: int, clean_copies: bool = False,
-                       limit: int | None = None) -> TrainingData:
+                       limit: int | None = None, exclude_splits: Sequence[str] = ()) -> TrainingData:
     """Read `data/noisy/train.jsonl` (stage inject_noise) and split it; a missing file names its stage."""
     from voiceplan.datasets.splits import load_examples
 
     if not Path(path).exists():
         raise FileNotFoundError(f"{path} is missing: run `dvc repro inject_noise` first")
     return split_training_data(load_examples(path), dev_per_split=dev_per_split, seed=seed,
-                               clean_copies=clean_copies, limit=limit)
+                               clean_copies=clean_copies, limit=limit, exclude_splits=exclude_splits)

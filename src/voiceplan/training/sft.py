@@ -3,7 +3,8 @@
 The recipe is `conf/train` (the paper's: r = alpha = 16 on all linear projections, lr 2e-4, batch 2 x 4
 accumulation); the loss is on the completion (the plan) only; bf16 autocast where
 `voiceplan.llm.models.pick_dtype` finds it supported; 8-bit AdamW for a 4-bit model on CUDA as in the
-paper. One adapter serves both `lora` and `lora_gcd` (GCD is inference-only).
+paper. One adapter serves both `lora` and `lora_gcd` (GCD is inference-only). The loss itself is
+voiceplan.training.loss (plan tokens only, under autocast: twice as fast a step on CPU as trl's own).
 """
 from __future__ import annotations
 
@@ -161,7 +162,8 @@ def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: Train
     """
     import torch
     from datasets import Dataset
-    from trl import SFTTrainer
+
+    from voiceplan.training.loss import completion_loss_trainer
 
     work_dir = Path(work_dir)
     best_dir = work_dir / "best"
@@ -188,8 +190,9 @@ def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: Train
             log_metrics({"loss": entry["loss"], "learning_rate": entry["learning_rate"]}, entry["step"])
         for entry in state.curve:
             log_metrics({k: float(v) for k, v in entry.items() if k.startswith("dev_")}, entry["step"])
-    trainer = SFTTrainer(
+    trainer = completion_loss_trainer()(
         model=loaded.model,
+        autocast_dtype=torch.bfloat16 if bf16 else None,
         args=sft_config(spec, work_dir=work_dir, bf16=bf16, cuda=cuda, four_bit=four_bit, seed=seed),
         train_dataset=Dataset.from_list([dict(r) for r in records]),
         processing_class=loaded.tokenizer,
