@@ -82,16 +82,3 @@ def test_cli_factory_builds_the_retriever_too(root, train_file, tiny_model_cfg):
     assert [s.command for s in planner.examples_for(["go to the kitchen"])] == \
         [s.command for s in planner.retriever.nearest("go to the kitchen", 3)]
     assert planner.plan(["go to the kitchen"], None).invalid        # untrained, unconstrained: no plan parses
-
-
-def test_the_examples_heading_does_not_restart_training(root, train_file):
-    """Training never renders the few-shot heading, so changing it keeps the run's fingerprint (a resumable
-    checkpoint is not thrown away); a prompt text training does render changes it."""
-    from omegaconf import OmegaConf
-
-    from voiceplan.pipeline.train import training_settings
-
-    cfg = _cfg(root, "lora_gcd", train_file)
-    other = OmegaConf.merge(cfg, {"prompt": {"examples": "Some examples:"}})
-    assert training_settings(cfg, "d") == training_settings(other, "d")
-    assert training_settings(cfg, "d") != training_settings(OmegaConf.merge(cfg, {"prompt": {"hypotheses": "H:"}}), "d")

@@ -21,8 +21,6 @@ from typing import Any
 from voiceplan.plans.schema import FIELD_RULES, FIELDS, Plan
 
 _SPACE = re.compile(r"\s+")
-# prompt settings only inference renders: the training prompt has no examples, so they do not shape training
-INFERENCE_ONLY_KEYS = ("examples",)
 
 
 def actions_text() -> str:

@@ -26,13 +26,9 @@ TRAINING_FILE = "training.json"
 
 
 def training_settings(cfg: DictConfig, data_digest: str) -> dict[str, Any]:
-    """Everything that shapes the run (a checkpoint made under other settings is not resumed); prompt text that
-    training never renders (the few-shot examples' heading) does not."""
-    from voiceplan.llm.prompt import INFERENCE_ONLY_KEYS
-
+    """Everything that shapes the run (a checkpoint made under other settings is not resumed)."""
     train = {k: v for k, v in plain(cfg.train).items() if k not in ("work_dir", "out_dir", "budget_minutes")}
-    prompt = {k: v for k, v in plain(cfg.prompt).items() if k not in INFERENCE_ONLY_KEYS}
-    return {"train": train, "model": plain(cfg.model), "prompt": prompt, "seed": int(cfg.seed),
+    return {"train": train, "model": plain(cfg.model), "prompt": plain(cfg.prompt), "seed": int(cfg.seed),
             "gcd": bool(cfg.adaptation.gcd), "decoding": plain(cfg.decoding), "data": data_digest}
 
 
@@ -68,7 +64,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
     try:
         data = load_training_data(cfg.train.data, dev_per_split=int(cfg.train.dev.per_split),
                                   seed=int(cfg.train.dev.seed), clean_copies=bool(cfg.train.clean_copies),
-                                  limit=cfg.train.limit)
+                                  limit=cfg.train.limit, exclude_splits=list(cfg.train.get("exclude_splits") or []))
     except FileNotFoundError as exc:
         raise StageError(str(exc)) from None
     if spec.threads:
