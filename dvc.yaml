@@ -435,6 +435,7 @@ stages:
       - reports/metrics/asr.json
       - reports/metrics/eval
       - reports/metrics/llm.json
+      - reports/metrics/operator.json
     params:
       - report
       - model.name

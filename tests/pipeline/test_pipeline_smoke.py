@@ -105,3 +105,25 @@ def test_smoke_repro_prepares_trains_and_evaluates_the_llm(smoke_repo):
         assert {"sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_empty", "by_task_type"} <= set(metrics)
         plans = (repo / params["eval"]["llm"]["plans_dir"] / f"{split}.jsonl").read_text().splitlines()
         assert len(plans) == sizes[split]
+
+
+def test_smoke_repro_runs_the_llm_matrices_and_the_operator_llm(smoke_repo):
+    import json
+
+    repo, _ = smoke_repo
+    params = yaml.safe_load((repo / "params.yaml").read_text())
+    locked = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
+    evaluation = params["eval"]
+    expected = [("evaluate_untrained", a, s, 0.0) for a in evaluation["untrained_adaptations"]
+                for s in params["noise"]["eval_splits"]]
+    expected += [("evaluate_trained", a, s, w) for a in evaluation["trained_adaptations"]
+                 for s in params["noise"]["eval_splits"] for w in params["noise"]["wer_levels"]]
+    for stage, adaptation, split, wer in expected:
+        assert f"{stage}@{adaptation}-{split}-{wer}" in locked or f"{stage}@{adaptation}-{split}" in locked
+        point = json.loads((repo / evaluation["out_dir"] / f"llm-{adaptation}" / f"{split}-wer_{wer:.1f}.json")
+                           .read_text())
+        assert point["planner"] == "llm" and point["adaptation"] == adaptation
+        assert point["n"] == params["profile"]["sizes"]["llm_point"]
+    scored = json.loads((repo / "reports/metrics/operator.json").read_text())
+    for split in params["eval"]["operator_splits"]:
+        assert scored["llm"][split]["n"] == params["profile"]["sizes"]["llm_operator"]

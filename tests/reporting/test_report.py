@@ -36,6 +36,8 @@ def _fixed_metrics(reports: Path, llm: bool) -> None:
                 for wer in (0.0, 0.3):
                     _write(metrics / "eval" / f"llm-{adaptation}" / f"{split}-wer_{wer:.1f}.json",
                            _m(sr - wer / 3, invalid=0.1))
+        _write(metrics / "operator.json", {"rule": {"operator_gpsr2018": _m(0.114, n=317)},
+                                           "llm": {"operator_gpsr2018": _m(0.375, n=24)}})
 
 
 def _cfg(root: Path, reports: Path):
@@ -78,11 +80,13 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
         assert ours["sr_llm_wer_03"].ours == pytest.approx(0.5)
         assert ours["sr_or_empty_min"].ours == 1.0
         assert "The LLM rows are not yet produced" not in text
+        assert "| llm operator_gpsr2018 | 24 | 0.375 |" in text and "| rule operator_gpsr2018 | 317 | 0.114 |" in text
         rows = json.loads((first / "plots" / "fig5_ablation.json").read_text())
         assert [r["adaptation"] for r in rows] == ["gcd", "lora_gcd", "rule-based"]
     else:
         assert ours["sr_robocup"].ours is None and "llm.json" in ours["sr_robocup"].missing
         assert "The LLM rows are not yet produced" in text
+        assert "operator splits" not in text          # no operator.json: no section
         rows = json.loads((first / "plots" / "fig4_wer.json").read_text())
         assert {r["planner"] for r in rows} == {"rule"}
 

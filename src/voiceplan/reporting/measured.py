@@ -1,5 +1,6 @@
 """Our numbers, read only from the metrics files the pipeline wrote (never typed): the rule-based baseline
-(evaluate_baseline), the LLM's per-split results (plan_eval: reports/metrics/llm.json) and the evaluation
+(evaluate_baseline), the LLM's per-split results (plan_eval: reports/metrics/llm.json), both planners on the
+operator commands (evaluate_operator: reports/metrics/operator.json) and the evaluation
 points of the `evaluate` matrix (reports/metrics/eval/<planner>-<adaptation>/<split>-wer_<level>.json).
 Files that do not exist yet are simply absent: the report then says so instead of inventing them.
 """
@@ -25,6 +26,7 @@ class Measured:
     rule_spoken: dict[str, dict[str, Any]] = field(default_factory=dict)  # split -> metrics
     asr: dict[str, dict[str, Any]] = field(default_factory=dict)          # split -> recogniser WER
     llm: dict[str, dict[str, Any]] = field(default_factory=dict)          # split -> metrics (plan_eval)
+    operator: dict[str, dict[str, Any]] = field(default_factory=dict)     # planner -> split -> metrics
     # (planner, adaptation, split, wer or None) -> metrics of one evaluation point
     points: dict[tuple[str, str, str, float | None], dict[str, Any]] = field(default_factory=dict)
     files: list[str] = field(default_factory=list)                        # what was read, for results.md
@@ -35,7 +37,8 @@ class Measured:
         eval_dir = Path(eval_dir) if eval_dir else metrics_dir / "eval"
         found = cls()
         for attr, name in (("rule", "baseline.json"), ("rule_wer", "baseline_wer.json"),
-                           ("rule_spoken", "baseline_spoken.json"), ("asr", "asr.json"), ("llm", "llm.json")):
+                           ("rule_spoken", "baseline_spoken.json"), ("asr", "asr.json"), ("llm", "llm.json"),
+                           ("operator", "operator.json")):
             data = _read(metrics_dir / name)
             if data is not None:
                 setattr(found, attr, data)

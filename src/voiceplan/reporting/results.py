@@ -80,6 +80,11 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
     keys = {"fig3": lambda r: f"{r['planner']} {r['split']}",
             "fig4": lambda r: f"{r['planner']} {r['split']} WER {r['wer']:.1f}",
             "fig5": lambda r: f"{r['planner']} {r['adaptation']}"}
+    if measured.operator:
+        parts.append("\n## Commands as people say them (held-out operator splits, `reports/metrics/operator.json`)\n")
+        parts.append(markdown_table({f"{planner} {split}": m for planner, by_split in measured.operator.items()
+                                     for split, m in by_split.items()},
+                                    ["n", "sr", "action_success", "empty", "sr_or_empty"], first="planner, split"))
     for name, rows in figures.items():
         parts.append(f"\n## {titles[name]} (`{figure_paths[name].name}`)\n")
         parts.append(markdown_table({keys[name](r): r for r in rows}, columns[name], first="point")

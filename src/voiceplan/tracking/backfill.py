@@ -67,7 +67,7 @@ def backfill(root: Path | None = None, uri: str | None = None) -> list[str]:
                 data = {k: v for k, v in data.items() if k not in POINT_PARAMS}
             log.metrics_from(data, "" if len(present) == 1 else f"{path.stem}.")
             log.artifact(path)
-        parent = dvc_sweep_parent(stage) if stage in EVALUATION_STAGES else None
+        parent = dvc_sweep_parent("evaluate") if stage in EVALUATION_STAGES else None   # one sweep, as live runs
         tags = {**provenance(), "stage": stage, "dvc_stage": dvc_stage, "backfilled": "true"}
         with mlflow.start_run(run_name=dvc_stage, tags=tags, parent_run_id=parent, nested=parent is not None):
             _log_params({**params, **provenance()} if params else {})
