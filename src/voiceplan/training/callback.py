@@ -135,10 +135,11 @@ class ActionSuccessCallback(TrainerCallback):
     def on_step_end(self, args: TrainingArguments, state: TrainerState, control: TrainerControl, **kwargs: Any):
         step = state.global_step
         elapsed = self._tick()
-        over_budget = self.budget_s is not None and elapsed >= self.budget_s
+        # under `accelerate launch` every process must stop at the same step: the main process's clock decides
+        over_budget = _from_main(self.budget_s is not None and elapsed >= self.budget_s)
         last = state.max_steps > 0 and step >= state.max_steps
         if step % self.eval_every == 0 or over_budget or last:
-            self._evaluate(kwargs["model"], step)
+            self._evaluate(kwargs["model"], step, main=state.is_world_process_zero)
             control.should_save = True      # a checkpoint at every evaluation: a kill loses one interval at most
             if self.state.bad_evals >= self.patience:
                 self.state.stopped = "patience"
@@ -150,15 +151,18 @@ class ActionSuccessCallback(TrainerCallback):
                 control.should_training_stop = True
         return control
 
-    def _evaluate(self, model: Any, step: int) -> None:
+    def _evaluate(self, model: Any, step: int, main: bool = True) -> None:
+        """The main process plans and scores the dev slice; the others receive its metrics, so all processes
+        take the same early-stopping decisions. Only the main process writes the kept adapter."""
         started = time.monotonic()
-        metrics = dict(self.evaluate(model))
+        metrics = _from_main(dict(self.evaluate(model)) if main else None)
         seconds = time.monotonic() - started
         score = float(metrics["action_success"])
         improved = score > self.state.best + self.min_delta
         if improved:
             self.state.best, self.state.best_step, self.state.bad_evals = score, step, 0
-            self._keep(model, step)
+            if main:
+                self._keep(model, step)
         else:
             self.state.bad_evals += 1
         loss = self.state.losses[-1]["loss"] if self.state.losses else None
@@ -178,7 +182,19 @@ class ActionSuccessCallback(TrainerCallback):
     # -- checkpoints --------------------------------------------------------------------------------------
     def on_save(self, args: TrainingArguments, state: TrainerState, control: TrainerControl, **kwargs: Any):
         checkpoint = Path(args.output_dir) / f"checkpoint-{state.global_step}"
-        if checkpoint.is_dir():
+        if checkpoint.is_dir() and state.is_world_process_zero:
             self._tick()
             write_json(checkpoint / STATE_FILE, asdict(self.state))
         return control
+
+
+def _from_main(value: Any) -> Any:
+    """`value` as the main process has it, in every process of a distributed run (`accelerate launch`); in a
+    single process, `value` itself."""
+    import torch.distributed as dist
+
+    if dist.is_available() and dist.is_initialized() and dist.get_world_size() > 1:
+        box = [value]
+        dist.broadcast_object_list(box, src=0)
+        return box[0]
+    return value
