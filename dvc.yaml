@@ -672,3 +672,54 @@ stages:
     metrics:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_${item.wer}.json:
           cache: false
+
+  # The trained model on the spoken sample (espeak-ng -> Whisper, stage spoken): Fig. 4's point at the
+  # recogniser's measured WER, beside the rule-based one (evaluate_baseline)
+  evaluate_spoken:
+    matrix:
+      adaptation: ${eval.spoken_adaptations}
+      split: ${noise.spoken.splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=llm eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.spoken=true eval.wer=null
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/evaluation
+      - src/voiceplan/reporting
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/language
+      - src/voiceplan/sim
+      - src/voiceplan/datasets
+      - src/voiceplan/arenas
+      - src/voiceplan/plans
+      - src/voiceplan/world
+      - src/voiceplan/alfred
+      - src/voiceplan/llm
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - conf/adaptation/${item.adaptation}.yaml
+      - data/spoken/${item.split}.jsonl
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - model
+      - prompt
+      - decoding
+      - train.out_dir
+      - eval.out_dir
+      - eval.plans_dir
+    outs:
+      - data/plans/llm-${item.adaptation}/${item.split}-spoken.jsonl
+    metrics:
+      - reports/metrics/eval/llm-${item.adaptation}/${item.split}-spoken.json:
+          cache: false

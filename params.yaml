@@ -1038,9 +1038,12 @@ eval:
   trained_adaptations:
   - lora
   - lora_gcd
+  spoken_adaptations:
+  - lora_gcd
   adaptation: lora_gcd
   split: gpsr2024_seen
   wer: 0.0
+  spoken: false
   llm_point_sample: 8
   out_dir: reports/metrics/eval
   plans_dir: data/plans

@@ -14,9 +14,11 @@ operator_llm_sample: ${profile.sizes.llm_operator}   # operator commands the LLM
 planner: rule                    # a voiceplan.planners.base.PLANNERS name: rule | llm
 untrained_adaptations: [none, gcd, fewshot, fewshot_gcd]   # dvc.yaml's evaluate_untrained matrix (WER 0)
 trained_adaptations: [lora, lora_gcd]                      # evaluate_trained: the adapter, every WER level
+spoken_adaptations: [lora_gcd]                             # evaluate_spoken: the spoken sample (Fig. 4's star)
 adaptation: ${adaptation.name}   # by name (conf/adaptation/<name>.yaml), so dvc.yaml's matrix can set it
 split: gpsr2024_seen
 wer: 0.0                         # the noisy eval copy at this level (one of noise.wer_levels); null: the clean split
+spoken: false                    # true: the spoken sample of eval.split (stage spoken) instead; eval.wer is ignored
 llm_point_sample: ${profile.sizes.llm_point}   # commands an LLM point plans (seeded, plan_eval's draw); null: all
 out_dir: ${paths.reports}/metrics/eval   # <planner>-<adaptation>/<split>-wer_<level>.json
 plans_dir: ${paths.data}/plans            # the plan files, same layout (.jsonl)

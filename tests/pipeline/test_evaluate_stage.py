@@ -86,3 +86,41 @@ def test_dvc_matrix_has_one_stage_per_point(root):
     expected = {f"evaluate@rule-none-{split}-{level}" for split in params["noise"]["eval_splits"]
                 for level in params["noise"]["wer_levels"]}
     assert expected == {name for name in listed if name.startswith("evaluate@")}
+
+
+def test_the_llm_matrices_expand_over_their_params(root):
+    params = yaml.safe_load((root / "params.yaml").read_text())
+    listed = set(subprocess.run([sys.executable, "-m", "dvc", "stage", "list", "--name-only"], cwd=root,
+                                capture_output=True, text=True, check=True).stdout.split())
+    ev, noise = params["eval"], params["noise"]
+    assert {f"evaluate_untrained@{a}-{s}" for a in ev["untrained_adaptations"] for s in noise["eval_splits"]} \
+        == {n for n in listed if n.startswith("evaluate_untrained@")}
+    assert {f"evaluate_trained@{a}-{s}-{w}" for a in ev["trained_adaptations"] for s in noise["eval_splits"]
+            for w in noise["wer_levels"]} == {n for n in listed if n.startswith("evaluate_trained@")}
+    assert {f"evaluate_spoken@{a}-{s}" for a in ev["spoken_adaptations"] for s in noise["spoken"]["splits"]} \
+        == {n for n in listed if n.startswith("evaluate_spoken@")}
+
+
+def test_a_spoken_point_is_its_own_file_and_the_report_reads_it(tiny_data, root, tmp_path):
+    """`eval.spoken=true` scores the spoken sample (what stage `spoken` writes) as `<split>-spoken`."""
+    from voiceplan.datasets.splits import load_examples
+    from voiceplan.io import write_jsonl
+    from voiceplan.reporting.measured import Measured
+
+    clean = load_examples(tiny_data / "commands" / "gpsr2024_seen.jsonl")[:4]
+    spoken = [e.model_copy(update={"hypotheses": [e.command] * 4}) for e in clean]
+    write_jsonl(tmp_path / "data" / "spoken" / "gpsr2024_seen.jsonl", (e.to_record() for e in spoken))
+    uri = f"sqlite:///{tmp_path / 'mlflow.db'}"
+    env = {**os.environ, "PYTHONPATH": str(root / "src")}
+    env.pop("MLFLOW_TRACKING_URI", None)
+    out = subprocess.run([sys.executable, "stages/evaluate.py", "eval.planner=rule", "eval.split=gpsr2024_seen",
+                          "eval.spoken=true", "eval.wer=null", "profile=smoke", f"paths.data={tiny_data}",
+                          f"noise.spoken.out_dir={tmp_path}/data/spoken", f"paths.reports={tmp_path}/reports",
+                          f"eval.plans_dir={tmp_path}/plans", f"tracking.uri={uri}"],
+                         cwd=root, env=env, capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr[-3000:]
+    saved = json.loads((tmp_path / "reports/metrics/eval/rule-none/gpsr2024_seen-spoken.json").read_text())
+    assert saved["wer"] == "spoken" and saved["n"] == 4 and saved["sr"] == 1.0
+    measured = Measured.load(tmp_path / "reports" / "metrics")
+    assert measured.spoken("rule", "none", "gpsr2024_seen")["n"] == 4
+    assert not measured.points          # not mistaken for a WER level

@@ -36,6 +36,7 @@ def _fixed_metrics(reports: Path, llm: bool) -> None:
                 for wer in (0.0, 0.3):
                     _write(metrics / "eval" / f"llm-{adaptation}" / f"{split}-wer_{wer:.1f}.json",
                            _m(sr - wer / 3, invalid=0.1))
+        _write(metrics / "eval" / "llm-lora_gcd" / "gpsr2024_seen-spoken.json", _m(0.4, n=10))
         _write(metrics / "operator.json", {"rule": {"operator_gpsr2018": _m(0.114, n=317)},
                                            "llm": {"operator_gpsr2018": _m(0.375, n=24)}})
 
@@ -83,6 +84,11 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
         assert "| llm operator_gpsr2018 | 24 | 0.375 |" in text and "| rule operator_gpsr2018 | 317 | 0.114 |" in text
         rows = json.loads((first / "plots" / "fig5_ablation.json").read_text())
         assert [r["adaptation"] for r in rows] == ["gcd", "lora_gcd", "rule-based"]
+        wer_rows = json.loads((first / "plots" / "fig4_wer.json").read_text())
+        spoken = [r for r in wer_rows if r.get("spoken")]
+        assert {(r["planner"], r["split"], r["n"], r["sr"]) for r in spoken} >= {("llm", "gpsr2024_seen", 10, 0.4)}
+        assert all(r["wer"] == 0.09 for r in spoken)       # drawn at the recogniser's measured WER
+        assert "| llm gpsr2024_seen spoken (measured WER 0.090) | 10 | 0.400 |" in text
     else:
         assert ours["sr_robocup"].ours is None and "llm.json" in ours["sr_robocup"].missing
         assert "The LLM rows are not yet produced" in text

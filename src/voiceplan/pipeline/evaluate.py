@@ -25,9 +25,9 @@ from voiceplan.tracking.sweep import dvc_sweep_parent
 REPORTED = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
 
 
-def point_name(planner: str, adaptation: str, split: str, wer: float | None) -> str:
-    """`<planner>-<adaptation>/<split>-wer_<level>` (or `-clean`): the point's files and run name."""
-    level = "clean" if wer is None else f"wer_{float(wer):.1f}"
+def point_name(planner: str, adaptation: str, split: str, wer: float | None, spoken: bool = False) -> str:
+    """`<planner>-<adaptation>/<split>-wer_<level>` (or `-clean`, `-spoken`): the point's files and run name."""
+    level = "spoken" if spoken else "clean" if wer is None else f"wer_{float(wer):.1f}"
     return f"{planner}-{adaptation}/{split}-{level}"
 
 
@@ -71,20 +71,22 @@ def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig, planner_n
 
 def run(cfg: DictConfig) -> dict[str, Any]:
     planner_name, split = str(cfg.eval.planner), str(cfg.eval.split)
-    wer = None if cfg.eval.wer is None else float(cfg.eval.wer)
+    spoken = bool(cfg.eval.get("spoken", False))
+    wer = None if cfg.eval.wer is None or spoken else float(cfg.eval.wer)
     adaptation = adaptation_config(cfg) if planner_name != "rule" else OmegaConf.create({"name": "none"})
     try:
-        path = EvalPoint(split, wer).path(cfg)
+        path = EvalPoint(split, wer, spoken=spoken).path(cfg)
     except ValueError as exc:  # a WER outside [0, 1], an unknown split
         raise StageError(str(exc)) from None
     if not Path(path).exists():
-        raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / inject_noise make it)")
+        raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / inject_noise / spoken make it)")
     examples = load_examples(path)
-    if planner_name != "rule":   # an LLM point plans a seeded sample (the profile's size), the rule parser all
+    if planner_name != "rule" and not spoken:   # an LLM point plans a seeded sample (the profile's size), the
+        # rule parser all; the spoken sample is a sample already (noise.spoken.sample_size)
         examples = sample_examples(examples, cfg.eval.get("llm_point_sample"), int(cfg.seed), split)
-    name = point_name(planner_name, str(adaptation.name), split, wer)
+    name = point_name(planner_name, str(adaptation.name), split, wer, spoken)
     values = ("none" if planner_name == "rule" else str(cfg.model.name), planner_name, str(adaptation.name),
-              "clean" if wer is None else wer, split, len(examples))
+              "spoken" if spoken else "clean" if wer is None else wer, split, len(examples))
     point = dict(zip(POINT_PARAMS, values))
     planner = build_planner(cfg, split, adaptation)
     with tracked_run("evaluate", {**point, **provenance()}, cfg, run_name=name, experiment=EVALUATION,

@@ -12,7 +12,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-POINT_FILE = re.compile(r"(?P<planner>[^/-]+)-(?P<adaptation>[^/]+)/(?P<split>.+)-(?:wer_(?P<wer>[0-9.]+)|clean)\.json$")
+POINT_FILE = re.compile(
+    r"(?P<planner>[^/-]+)-(?P<adaptation>[^/]+)/(?P<split>.+)-(?:wer_(?P<wer>[0-9.]+)|clean|(?P<spoken>spoken))\.json$")
 
 
 def _read(path: Path) -> Any:
@@ -29,6 +30,8 @@ class Measured:
     operator: dict[str, dict[str, Any]] = field(default_factory=dict)     # planner -> split -> metrics
     # (planner, adaptation, split, wer or None) -> metrics of one evaluation point
     points: dict[tuple[str, str, str, float | None], dict[str, Any]] = field(default_factory=dict)
+    # (planner, adaptation, split) -> metrics of a point on the spoken sample (synthesised, then recognised)
+    spoken_points: dict[tuple[str, str, str], dict[str, Any]] = field(default_factory=dict)
     files: list[str] = field(default_factory=list)                        # what was read, for results.md
 
     @classmethod
@@ -45,7 +48,10 @@ class Measured:
                 found.files.append(str(metrics_dir / name))
         for path in sorted(eval_dir.glob("*/*.json")):
             match = POINT_FILE.search(path.relative_to(eval_dir).as_posix())
-            if match:
+            if match and match["spoken"]:
+                found.spoken_points[(match["planner"], match["adaptation"], match["split"])] = _read(path)
+                found.files.append(str(path))
+            elif match:
                 wer = match["wer"]
                 key = (match["planner"], match["adaptation"], match["split"], None if wer is None else float(wer))
                 found.points[key] = _read(path)
@@ -60,6 +66,13 @@ class Measured:
         if planner == "rule" and wer is not None:
             return self.rule_wer.get(split, {}).get(f"{float(wer):.1f}")
         return None
+
+    def spoken(self, planner: str, adaptation: str, split: str) -> dict[str, Any] | None:
+        """A planner's point on the spoken sample; the rule-based one falls back to evaluate_baseline's."""
+        found = self.spoken_points.get((planner, adaptation, split))
+        if found is None and planner == "rule":
+            found = self.rule_spoken.get(split)
+        return found
 
     def levels(self, planner: str, adaptation: str, split: str) -> list[float]:
         """The WER levels measured for a planner on a split (sorted)."""

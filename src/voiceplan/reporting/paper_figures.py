@@ -83,11 +83,16 @@ def wer_sweep(measured: Measured, splits: Sequence[str], path: str | Path, adapt
                     ax.plot([r["wer"] for r in mine], [r[metric] for r in mine], color=colors[metric],
                             linestyle="-" if planner == "llm" else "--", marker="o", markersize=3,
                             label=f"{METRIC_LABELS[metric]} ({planner})")
-        spoken, asr = measured.rule_spoken.get(split), measured.asr.get(split)
-        if spoken and asr:
-            ax.plot([asr["wer_first"]], [spoken["sr"]], marker="*", markersize=12, color="k", linestyle="none",
-                    label=f"SR, spoken sample (rule, n={spoken['n']})")
-        sizes = sorted({r["n"] for r in rows if r["split"] == split})
+        asr = measured.asr.get(split)
+        for planner, adapt in series:
+            spoken = measured.spoken(planner, adapt, split)
+            if spoken and asr:     # the spoken sample sits at the recogniser's measured WER
+                ax.plot([asr["wer_first"]], [spoken["sr"]], marker="*" if planner == "llm" else "X", markersize=11,
+                        color="k" if planner == "llm" else "0.45", linestyle="none",
+                        label=f"SR, spoken sample ({planner}, n={spoken['n']})")
+                rows.append({"planner": planner, "adaptation": adapt, "split": split, "wer": float(asr["wer_first"]),
+                             "spoken": True, "n": int(spoken["n"]), **{m: float(spoken[m]) for m in metrics}})
+        sizes = sorted({r["n"] for r in rows if r["split"] == split and not r.get("spoken")})
         ax.set_title(f"{split} (n={'/'.join(map(str, sizes))} per level)", fontsize=9)
         ax.set_xlabel("word error rate")
         ax.set_ylim(-0.02, 1.05)

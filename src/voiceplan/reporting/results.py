@@ -78,7 +78,8 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
     titles = {"fig3": "Fig. 3: seen vs unseen", "fig4": "Fig. 4: under simulated ASR errors",
               "fig5": "Fig. 5: adaptation ablation"}
     keys = {"fig3": lambda r: f"{r['planner']} {r['split']}",
-            "fig4": lambda r: f"{r['planner']} {r['split']} WER {r['wer']:.1f}",
+            "fig4": lambda r: (f"{r['planner']} {r['split']} spoken (measured WER {r['wer']:.3f})" if r.get("spoken")
+                               else f"{r['planner']} {r['split']} WER {r['wer']:.1f}"),
             "fig5": lambda r: f"{r['planner']} {r['adaptation']}"}
     if measured.operator:
         parts.append("\n## Commands as people say them (held-out operator splits, `reports/metrics/operator.json`)\n")

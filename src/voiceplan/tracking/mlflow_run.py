@@ -32,7 +32,7 @@ EVALUATION = "evaluation"
 # What identifies an evaluation point (its params; also fields of its metrics file).
 POINT_PARAMS = ("model", "planner", "adaptation", "wer", "split", "sample_size")
 # The stages whose runs are evaluation points (the rest keep one experiment per stage).
-EVALUATION_STAGES = ("evaluate", "evaluate_untrained", "evaluate_trained")   # dvc.yaml stages running stages/evaluate.py
+EVALUATION_STAGES = ("evaluate", "evaluate_untrained", "evaluate_trained", "evaluate_spoken")   # dvc.yaml stages running stages/evaluate.py
 # Set while a Hydra multirun is open: the run id of the sweep's parent run.
 SWEEP_ENV = "VOICEPLAN_SWEEP_RUN_ID"
 
