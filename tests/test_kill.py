@@ -73,16 +73,28 @@ def test_sigkill_mid_write_is_reported_and_repaired(repo: Path, monkeypatch: pyt
     before = _hashes(repo)
     assert len(before) == 5
 
-    # kill the whole process group (dvc and the stage) as soon as a temp file shows the stage writing
-    proc = subprocess.Popen(["dvc", "repro", "--force", "generate_commands"], cwd=repo, env=env,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
-    deadline, seen = time.monotonic() + 60, []
-    while time.monotonic() < deadline and proc.poll() is None and not seen:
-        seen = _temps(repo)
-        time.sleep(0.005)
-    os.killpg(proc.pid, signal.SIGKILL)
-    proc.wait(timeout=30)
-    assert seen, "the stage finished before it could be killed mid-write"
+    # kill the whole process group (dvc and the stage) as soon as a temp file shows the stage writing; on a
+    # loaded machine the poll can miss the short-lived temp files, so a run that finished unseen is retried
+    seen: list = []
+    for _attempt in range(3):
+        proc = subprocess.Popen(["dvc", "repro", "--force", "generate_commands"], cwd=repo, env=env,
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
+        deadline = time.monotonic() + 60
+        while time.monotonic() < deadline and proc.poll() is None and not seen:
+            seen = _temps(repo)
+            time.sleep(0.005)
+        killed = False
+        if proc.poll() is None:
+            try:
+                os.killpg(proc.pid, signal.SIGKILL)
+                killed = True
+            except ProcessLookupError:      # it ended between the poll and the kill
+                pass
+        proc.wait(timeout=30)
+        if seen and killed:
+            break
+        seen = []
+    assert seen, "the stage finished before it could be killed mid-write (three tries)"
     assert _hashes(repo) != before
     assert "RUNNING" in _statuses(env, "generate_commands")
 
