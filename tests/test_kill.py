@@ -76,12 +76,13 @@ def test_sigkill_mid_write_is_reported_and_repaired(repo: Path, monkeypatch: pyt
     # kill the whole process group (dvc and the stage) as soon as a temp file shows the stage writing; on a
     # loaded machine the poll can miss the short-lived temp files, so a run that finished unseen is retried
     seen: list = []
+    stray = set(_temps(repo))       # temp files the copied checkout brought along are not this run's
     for _attempt in range(3):
         proc = subprocess.Popen(["dvc", "repro", "--force", "generate_commands"], cwd=repo, env=env,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
         deadline = time.monotonic() + 60
         while time.monotonic() < deadline and proc.poll() is None and not seen:
-            seen = _temps(repo)
+            seen = [p for p in _temps(repo) if p not in stray]
             time.sleep(0.005)
         killed = False
         if proc.poll() is None:
