@@ -51,10 +51,18 @@ def bench_speech() -> dict[str, Any]:
     return bench_asr(20)
 
 
-def bench_llm_planner(data_dir: Path, n: int) -> dict[str, Any]:
+def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None) -> dict[str, Any]:
+    """The planner benchmark on the pipeline's configuration; `adapter` replaces its trained adapter (e.g. a
+    `cpu_full` run's), since plan lengths, and so the times, depend on how well the model has learnt."""
+    from voiceplan.planners.llm import pipeline_config
     from voiceplan.planners.llm_bench import bench_planner
 
-    return bench_planner(data_dir, n=n)
+    cfg = pipeline_config()
+    if adapter is not None:
+        if not (Path(adapter) / "adapter_config.json").is_file():
+            raise SystemExit(f"error: no trained adapter in {adapter} (stage train writes one)")
+        cfg.train.out_dir = str(adapter)
+    return bench_planner(data_dir, n=n, cfg=cfg)
 
 
 def bench_grammar_backends() -> dict[str, Any]:
@@ -67,7 +75,7 @@ BENCHMARKS: dict[str, Callable[..., dict[str, Any]]] = {
     "simulator": lambda args: bench_simulator_on_datasets(Path(args.data)),
     "noise": lambda args: bench_noise_levels(),
     "asr": lambda args: bench_speech(),
-    "planner": lambda args: bench_llm_planner(Path(args.data), args.plans),
+    "planner": lambda args: bench_llm_planner(Path(args.data), args.plans, args.adapter),
     "grammar": lambda args: bench_grammar_backends(),
 }
 
@@ -78,6 +86,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--data", default="data", help="datasets to benchmark the simulator on")
     parser.add_argument("--out", default="reports/bench", help="where the JSON results go")
     parser.add_argument("--plans", type=int, default=64, help="commands the planner benchmark plans")
+    parser.add_argument("--adapter", default=None,
+                        help="the planner benchmark's LoRA adapter (default: the pipeline's, train.out_dir)")
     args = parser.parse_args(argv)
     unknown = set(args.names) - set(BENCHMARKS)
     if unknown:
