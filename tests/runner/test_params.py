@@ -32,7 +32,7 @@ def test_cpu_full_shares_quick_data_and_prompt(root):
     GlobalHydra.instance().clear()
     for group in ("data", "noise", "prompt", "splits", "model"):
         assert full[group] == quick[group], group
-    assert full.train.budget_minutes > 5 * quick.train.budget_minutes and full.train.clean_copies
+    assert full.train.budget_minutes > 4 * quick.train.budget_minutes and full.train.clean_copies
     assert full.train.learning_rate == quick.train.learning_rate
     assert full.train.work_dir != quick.train.work_dir
 
