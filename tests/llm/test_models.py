@@ -4,30 +4,64 @@ from __future__ import annotations
 import pytest
 import torch
 
-from voiceplan.llm import models
+from voiceplan.llm import models, numerics
 from voiceplan.llm.models import ModelUnavailable, load_model, pick_dtype
 
 
 @pytest.fixture()
 def fresh_detection():
-    models.bf16_supported.cache_clear()
+    numerics.auto_choice.cache_clear()
     yield
-    models.bf16_supported.cache_clear()
+    numerics.auto_choice.cache_clear()
 
 
-def test_auto_picks_bf16_where_the_cpu_has_fast_bf16(monkeypatch, fresh_detection):
+def fake_timer(fp32_s: float, bf16_s: float):
+    calls = []
+
+    def timer(dtype):
+        calls.append(dtype)
+        return bf16_s if dtype is torch.bfloat16 else fp32_s
+    return timer, calls
+
+
+def test_bf16_units_that_pay_give_bf16_and_say_why():
+    timer, _ = fake_timer(fp32_s=4.0e-3, bf16_s=1.0e-3)
+    choice = numerics.choose_cpu_dtype(("avx512_bf16",), "AMD EPYC", timer=timer)
+    assert choice.dtype is torch.bfloat16
+    record = choice.record()
+    assert record["dtype"] == "bfloat16" and record["flags_seen"] == ["avx512_bf16"]
+    assert record["bf16_over_fp32"] == 4.0 and record["cpu_model"] == "AMD EPYC" and "avx512_bf16" in record["reason"]
+
+
+def test_units_that_do_not_pay_keep_fp32():
+    timer, _ = fake_timer(fp32_s=1.0e-3, bf16_s=3.0e-3)
+    choice = numerics.choose_cpu_dtype(("amx_bf16",), timer=timer)
+    assert choice.dtype is torch.float32 and choice.bf16_over_fp32 == pytest.approx(1 / 3)
+
+
+def test_no_units_means_fp32_without_timing():
+    timer, calls = fake_timer(fp32_s=1.0, bf16_s=1e-6)
+    choice = numerics.choose_cpu_dtype((), timer=timer)
+    assert choice.dtype is torch.float32 and calls == [] and "no bf16 units" in choice.reason
+
+
+def test_auto_follows_the_cpu_flags(monkeypatch, fresh_detection):
     monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
-    monkeypatch.setattr(models, "cpu_has_bf16_units", lambda: True)
-    monkeypatch.setattr(models, "bf16_matmul_pays", lambda: True)
+    monkeypatch.setattr(numerics, "cpu_bf16_flags", lambda: ("avx512_bf16",))
+    monkeypatch.setattr(numerics, "gemm_seconds", lambda dtype, *a, **k: 1.0 if dtype is torch.bfloat16 else 4.0)
     assert pick_dtype("auto") is torch.bfloat16
 
 
-@pytest.mark.parametrize("units,pays", [(False, True), (True, False)])
-def test_auto_falls_back_to_fp32(monkeypatch, fresh_detection, units, pays):
+def test_auto_without_units_is_fp32(monkeypatch, fresh_detection):
     monkeypatch.setattr(torch.cuda, "is_available", lambda: False)
-    monkeypatch.setattr(models, "cpu_has_bf16_units", lambda: units)
-    monkeypatch.setattr(models, "bf16_matmul_pays", lambda: pays)
+    monkeypatch.setattr(numerics, "cpu_bf16_flags", lambda: ())
     assert pick_dtype("auto") is torch.float32
+
+
+def test_the_probe_is_single_threaded_and_restores_threads():
+    before = torch.get_num_threads()
+    seconds = numerics.gemm_seconds(torch.float32, shape=(32, 32, 32), reps=3)
+    assert seconds > 0 and torch.get_num_threads() == before
 
 
 def test_explicit_dtypes_and_a_bad_one():

@@ -13,14 +13,14 @@ from __future__ import annotations
 
 import hashlib
 import importlib.util
-import time
 from collections.abc import Mapping
 from dataclasses import dataclass
-from functools import lru_cache
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import torch
+
+from voiceplan.llm.numerics import choose_dtype
 
 if TYPE_CHECKING:
     from transformers import PreTrainedModel, PreTrainedTokenizerBase
@@ -42,51 +42,12 @@ class LoadedModel:
     name: str
 
 
-# --- number format --------------------------------------------------------------------------------------
-
-def cpu_has_bf16_units() -> bool:
-    """AMX or AVX512-BF16 present (torch's own CPU feature probes); without them bf16 is emulated and slow."""
-    probes = ("_is_amx_tile_supported", "_is_avx512_bf16_supported")
-    return any(bool(getattr(torch.cpu, name, lambda: False)()) for name in probes)
-
-
-def _matmul_seconds(dtype: torch.dtype, n: int = 512, reps: int = 3) -> float:
-    a = torch.randn(n, n).to(dtype)
-    b = torch.randn(n, n).to(dtype)
-    a @ b  # warm-up: oneDNN picks its kernel on the first call
-    best = float("inf")
-    for _ in range(reps):
-        start = time.perf_counter()
-        a @ b
-        best = min(best, time.perf_counter() - start)
-    return best
-
-
-def bf16_matmul_pays() -> bool:
-    """A short timing (about 20 ms): bf16 must beat fp32 on this CPU, as it does with AMX (about 4x)."""
-    return _matmul_seconds(torch.bfloat16) < _matmul_seconds(torch.float32)
-
-
-@lru_cache(maxsize=1)
-def bf16_supported() -> bool:
-    """bf16 where it is fast: CUDA with bf16, or a CPU with bf16 units on which a bf16 matmul beats fp32."""
-    if torch.cuda.is_available():
-        return bool(torch.cuda.is_bf16_supported())
-    return cpu_has_bf16_units() and bf16_matmul_pays()
-
-
-_DTYPES = {"bf16": torch.bfloat16, "bfloat16": torch.bfloat16, "fp32": torch.float32, "float32": torch.float32,
-           "fp16": torch.float16, "float16": torch.float16}
-
+# --- number format (voiceplan.llm.numerics decides, and says why) ----------------------------------------
 
 def pick_dtype(preference: str = "auto") -> torch.dtype:
-    """"auto": bf16 on CUDA or a CPU with AMX/AVX512-BF16 where it pays (checked at run time), else fp32;
-    or an explicit "bf16" / "fp32" / "fp16"."""
-    if preference == "auto":
-        return torch.bfloat16 if bf16_supported() else torch.float32
-    if preference not in _DTYPES:
-        raise ValueError(f"unknown dtype {preference!r}; use auto, bf16, fp32 or fp16")
-    return _DTYPES[preference]
+    """"auto": bf16 on CUDA with bf16 or on a CPU with AMX / AVX512-BF16 units (numerics.auto_choice), else
+    fp32; or an explicit "bf16" / "fp32" / "fp16"."""
+    return choose_dtype(preference).dtype
 
 
 # --- where weights live ---------------------------------------------------------------------------------
