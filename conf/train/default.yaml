@@ -37,3 +37,4 @@ dev:
 work_dir: checkpoints/${model.name}-lora
 out_dir: models/${model.name}-lora
 save_total_limit: 2
+share_prefix: true             # micro-batches from one prompt-prefix group (one arena map), the prefix run once

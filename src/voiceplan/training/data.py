@@ -24,7 +24,7 @@ from voiceplan.datasets.dev_slice import CATASTROPHIC_SUFFIX, base_id, choose_de
 from voiceplan.datasets.example import Example
 
 __all__ = ["CATASTROPHIC_SUFFIX", "TrainingData", "base_id", "choose_dev_ids", "clean_copy", "hypotheses_for",
-           "load_training_data", "split_training_data", "to_records"]
+           "load_training_data", "prefix_group", "split_training_data", "to_records"]
 
 
 @dataclass
@@ -80,13 +80,23 @@ def _count(examples: Sequence[Example]) -> dict[str, int]:
     return dict(sorted(counts.items()))
 
 
+def prefix_group(example: Example) -> str:
+    """The example's arena, as its map's room names in order: every prompt shares the system text (about
+    390 SmolLM2 tokens), and those of one arena also the start of its map, so a micro-batch of one group
+    computes that longer prefix once (voiceplan.training.batching). Each command's map differs after that
+    (its own world state), so grouping by the whole map would leave groups of one."""
+    rooms = (example.map or {}).get("rooms", []) if isinstance(example.map, dict) else []
+    return "|".join(str(r.get("name", "")) for r in rooms if isinstance(r, dict))
+
+
 def to_records(examples: Sequence[Example], tokenizer: Any, prompt_cfg: Mapping[str, Any]) -> list[dict[str, str]]:
     """trl's prompt/completion records: the chat-templated prompt (what inference renders, to the token) and
-    the plan JSON with the template's end of turn; the loss is taken on the completion only."""
+    the plan JSON with the template's end of turn; the loss is taken on the completion only. `group` is the
+    prompt-prefix group (prefix_group)."""
     from voiceplan.llm.prompt import render_completion, render_prompt
 
     return [{"prompt": render_prompt(tokenizer, hypotheses_for(e), e.map, prompt_cfg),
-             "completion": render_completion(e.plan, tokenizer)} for e in examples]
+             "completion": render_completion(e.plan, tokenizer), "group": prefix_group(e)} for e in examples]
 
 
 def load_training_data(path: str | Path, *, dev_per_split: int, seed: int, clean_copies: bool = False,

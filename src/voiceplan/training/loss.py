@@ -19,12 +19,60 @@ from typing import Any
 IGNORE = -100
 
 
+def shared_prefix_length(input_ids: Any, labels: Any, attention_mask: Any = None) -> int:
+    """How many leading tokens every row of the micro-batch shares *before its first scored position*.
+
+    Those tokens (the system text and the arena's map, about 390 of 690 with SmolLM2) are run once at batch 1;
+    stopping before the first label keeps every hidden state that predicts a label in the per-row pass.
+    """
+    rows = input_ids.shape[0]
+    if rows < 2:
+        return 0
+    same = (input_ids == input_ids[:1]).all(dim=0)
+    if attention_mask is not None:
+        same &= (attention_mask == 1).all(dim=0)
+    differs = (~same).nonzero()
+    common = int(differs[0]) if len(differs) else int(input_ids.shape[1])
+    scored = (labels != IGNORE).any(dim=0).nonzero()
+    first_label = int(scored[0]) if len(scored) else int(input_ids.shape[1])
+    # hidden state t predicts label t + 1: the prefix ends at the position just before the first label
+    return max(0, min(common, first_label - 1))
+
+
+def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int) -> tuple[Any, int]:
+    """The decoder's last hidden states from position `prefix` on (all positions when `prefix` is 0).
+
+    With a prefix, it is run once at batch 1 and its KV cache repeated to the batch; the rows' own tokens
+    attend to it as they would to their own copy. The gradient flows back through the repeated cache into
+    the prefix's LoRA activations, so loss and gradients equal the whole-example computation (a test checks).
+    """
+    import torch
+
+    ids, mask = inputs["input_ids"], inputs.get("attention_mask")
+    if prefix == 0:
+        return body(input_ids=ids, attention_mask=mask, use_cache=False).last_hidden_state, 0
+    from transformers import DynamicCache
+
+    rows, width = ids.shape
+    cache = DynamicCache(config=body.config)
+    body(input_ids=ids[:1, :prefix], cache=cache, use_cache=True)
+    cache.batch_repeat_interleave(rows)
+    positions = torch.arange(prefix, width, device=ids.device).expand(rows, -1)
+    if mask is None:
+        mask = torch.ones_like(ids)
+    hidden = body(input_ids=ids[:, prefix:], attention_mask=mask, position_ids=positions, cache=cache,
+                  use_cache=True).last_hidden_state
+    return hidden, prefix
+
+
 def completion_loss(model: Any, inputs: dict[str, Any], *, autocast_dtype: Any = None,
-                    num_items_in_batch: Any = None) -> tuple[Any, Any, Any]:
+                    num_items_in_batch: Any = None, share_prefix: bool = False,
+                    min_prefix: int = 16) -> tuple[Any, Any, Any]:
     """(loss, number of scored tokens, number predicted right) for a causal LM (peft-wrapped or not).
 
     `labels` follow transformers' convention: IGNORE (-100) where no loss is taken; position t's hidden state
-    predicts label t + 1.
+    predicts label t + 1. `share_prefix`: the tokens every row shares before its plan are computed once
+    (shared_prefix_length; shorter than `min_prefix` tokens: not worth it).
     """
     import torch
     import torch.nn.functional as F
@@ -33,11 +81,13 @@ def completion_loss(model: Any, inputs: dict[str, Any], *, autocast_dtype: Any =
     body, head = hf_model.base_model, hf_model.get_output_embeddings()
     labels = inputs["labels"]
     device_type = labels.device.type
+    prefix = shared_prefix_length(inputs["input_ids"], labels, inputs.get("attention_mask")) if share_prefix else 0
+    if prefix < min_prefix:
+        prefix = 0
     with torch.autocast(device_type=device_type, dtype=autocast_dtype or torch.float32,
                         enabled=autocast_dtype is not None):
-        hidden = body(input_ids=inputs["input_ids"], attention_mask=inputs.get("attention_mask"),
-                      use_cache=False).last_hidden_state
-        targets = labels[:, 1:]
+        hidden, start = _hidden_states(body, inputs, prefix)
+        targets = labels[:, start + 1:]
         scored = targets != IGNORE
         logits = head(hidden[:, :-1][scored])
     logits = logits.float()
@@ -55,16 +105,40 @@ def completion_loss_trainer() -> type:
     from trl import SFTTrainer
 
     class CompletionLossTrainer(SFTTrainer):
-        """SFTTrainer whose loss is `completion_loss` (see the module docstring for why and what it gains)."""
+        """SFTTrainer whose loss is `completion_loss` (see the module docstring for why and what it gains).
 
-        def __init__(self, *args: Any, autocast_dtype: Any = None, **kwargs: Any) -> None:
+        With `prefix_groups` (one key per training record, equal keys: an equal prompt start), each micro-batch
+        is drawn from one group (voiceplan.training.batching) and its shared prefix is computed once.
+        """
+
+        def __init__(self, *args: Any, autocast_dtype: Any = None, prefix_groups: Any = None,
+                     batch_seed: int = 0, **kwargs: Any) -> None:
             super().__init__(*args, **kwargs)
             self.autocast_dtype = autocast_dtype
+            self.prefix_groups = list(prefix_groups) if prefix_groups is not None else None
+            self.batch_seed = int(batch_seed)
+            self.batch_sampler: Any = None
+
+        def get_train_dataloader(self) -> Any:
+            if self.prefix_groups is None:
+                return super().get_train_dataloader()
+            from torch.utils.data import DataLoader
+
+            from voiceplan.training.batching import PrefixBatchSampler
+
+            dataset = self._remove_unused_columns(self.train_dataset, description="Training")
+            lengths = [len(ids) for ids in dataset["input_ids"]]
+            self.batch_sampler = PrefixBatchSampler(self.prefix_groups, lengths, self._train_batch_size,
+                                                    seed=self.batch_seed)
+            loader = DataLoader(dataset, batch_sampler=self.batch_sampler, collate_fn=self.data_collator,
+                                num_workers=0)
+            return self.accelerator.prepare(loader)
 
         def compute_loss(self, model: Any, inputs: dict[str, Any], return_outputs: bool = False,
                          num_items_in_batch: Any = None) -> Any:
             loss, count, correct = completion_loss(model, inputs, autocast_dtype=self.autocast_dtype,
-                                                   num_items_in_batch=num_items_in_batch)
+                                                   num_items_in_batch=num_items_in_batch,
+                                                   share_prefix=self.prefix_groups is not None)
             mode = "train" if model.training else "eval"
             if int(count) > 0:      # trl's own metric, so its logs keep the column
                 self._metrics[mode]["mean_token_accuracy"].append(float(correct) / float(count))

@@ -47,6 +47,7 @@ class TrainSpec:
     max_steps: int | None = None
     budget_minutes: float | None = None
     save_total_limit: int = 2
+    share_prefix: bool = True      # micro-batches from one prompt-prefix group, the prefix run once (batching.py)
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -190,11 +191,14 @@ def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: Train
             log_metrics({"loss": entry["loss"], "learning_rate": entry["learning_rate"]}, entry["step"])
         for entry in state.curve:
             log_metrics({k: float(v) for k, v in entry.items() if k.startswith("dev_")}, entry["step"])
+    groups = [r.get("group", "") for r in records] if spec.share_prefix else None
     trainer = completion_loss_trainer()(
         model=loaded.model,
         autocast_dtype=torch.bfloat16 if bf16 else None,
+        prefix_groups=groups,
+        batch_seed=seed,
         args=sft_config(spec, work_dir=work_dir, bf16=bf16, cuda=cuda, four_bit=four_bit, seed=seed),
-        train_dataset=Dataset.from_list([dict(r) for r in records]),
+        train_dataset=Dataset.from_list([{"prompt": r["prompt"], "completion": r["completion"]} for r in records]),
         processing_class=loaded.tokenizer,
         peft_config=lora_config(spec),
         callbacks=[callback],
