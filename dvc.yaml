@@ -228,6 +228,8 @@ stages:
       - data/operator
       - models/${model.name}
       - ${train.out_dir}
+      - src/voiceplan/limits.py
+      - src/voiceplan/planners/request.py
     params:
       - eval.operator_splits
       - eval.operator_planners
@@ -238,6 +240,7 @@ stages:
       - prompt
       - decoding
       - train.out_dir
+      - limits
     metrics:
       - reports/metrics/operator.json:
           cache: false
@@ -307,12 +310,15 @@ stages:
       - data/alfred
       - data/noisy
       - data/spoken
+      - src/voiceplan/limits.py
+      - src/voiceplan/planners/request.py
     params:
       - eval.splits
       - noise.wer_levels
       - noise.eval_splits
       - noise.spoken.splits
       - eval.baseline
+      - limits
     metrics:
       - reports/metrics/baseline.json:
           cache: false
@@ -406,9 +412,12 @@ stages:
       - src/voiceplan/planners/llm.py
       - src/voiceplan/pipeline/llm_planning.py
       - data/noisy/${item.split}/wer_${item.wer}.jsonl
+      - src/voiceplan/limits.py
+      - src/voiceplan/planners/request.py
     params:
       - eval.out_dir
       - eval.plans_dir
+      - limits
     outs:
       - data/plans/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
     metrics:
@@ -498,6 +507,7 @@ stages:
       - src/voiceplan/arenas
       - src/voiceplan/datasets
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/language
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
@@ -515,6 +525,7 @@ stages:
       - adaptation
       - prompt
       - decoding
+      - limits
       - train
     outs:
       - ${train.out_dir}
@@ -553,6 +564,7 @@ stages:
       - data/alfred
       - models/${model.name}
       - ${train.out_dir}
+      - src/voiceplan/limits.py
     params:
       - seed
       - model
@@ -562,6 +574,7 @@ stages:
       - train.out_dir
       - eval.splits
       - eval.llm
+      - limits
     outs:
       - ${eval.llm.plans_dir}
     metrics:
@@ -606,6 +619,8 @@ stages:
       - data/noisy/${item.split}/wer_0.0.jsonl
       - data/noisy/train.jsonl
       - models/${model.name}
+      - src/voiceplan/limits.py
+      - src/voiceplan/planners/request.py
     params:
       - seed
       - model
@@ -616,6 +631,7 @@ stages:
       - eval.llm_point_sample
       - eval.out_dir
       - eval.plans_dir
+      - limits
     outs:
       - data/plans/llm-${item.adaptation}/${item.split}-wer_0.0.jsonl
     metrics:
@@ -658,6 +674,8 @@ stages:
       - data/noisy/${item.split}/wer_${item.wer}.jsonl
       - models/${model.name}
       - ${train.out_dir}
+      - src/voiceplan/limits.py
+      - src/voiceplan/planners/request.py
     params:
       - seed
       - model
@@ -667,6 +685,7 @@ stages:
       - eval.llm_point_sample
       - eval.out_dir
       - eval.plans_dir
+      - limits
     outs:
       - data/plans/llm-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
     metrics:
@@ -710,6 +729,8 @@ stages:
       - data/spoken/${item.split}.jsonl
       - models/${model.name}
       - ${train.out_dir}
+      - src/voiceplan/limits.py
+      - src/voiceplan/planners/request.py
     params:
       - seed
       - model
@@ -718,6 +739,7 @@ stages:
       - train.out_dir
       - eval.out_dir
       - eval.plans_dir
+      - limits
     outs:
       - data/plans/llm-${item.adaptation}/${item.split}-spoken.jsonl
     metrics:

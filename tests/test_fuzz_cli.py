@@ -1,10 +1,14 @@
-"""Hostile and clumsy input to the command-line tools (issue 11), generated from a seed.
+"""Hostile and clumsy input to the command-line tools (issues 11 and 20), generated from a seed.
 
 What every case must show: no traceback; `plan --input` writes exactly one line per non-blank input line,
 in order, with the record's own id wherever that id could be read; every output line is strict RFC 8259
-JSON and its actions validate against the plan schema; reasons stay bounded; exit status 0 when every
-line was planned or refused, 1 when some were unreadable, 2 for errors the user must fix; every
-subprocess case ends within its timeout. Most cases call `voiceplan.cli.main` in-process for speed.
+JSON and its actions validate against the plan schema; a planned line carries no `reason`; reasons stay
+within --max-reason-chars; a malformed or over-limit map and an empty command are refused on their own line
+with the reason expected; exit status 0 when every line was planned or refused, 1 when some were unreadable,
+2 for errors the user must fix; every subprocess case ends within its timeout. Most cases call
+`voiceplan.cli.main` in-process for speed. The same fuzz runs through the LLM planner (issue 20) on the tiny
+random model (conf/model/tiny_random.yaml), in a process whose time and peak memory are bounded, and every
+way loading a model, tokenizer or adapter can fail is one error line.
 """
 from __future__ import annotations
 
@@ -50,11 +54,14 @@ class Case:
     id: Any = None        # the id the output line must carry
     readable: bool = True  # False: an error entry naming the line is expected
     line: int = 0          # its line number in the input file (set when the file is written)
+    expect: str | None = None  # the line is refused, with a reason containing this
 
 
 def _file_body(cases: list[Case], rng: random.Random) -> bytes:
-    """The cases as one input file, with some blank lines between them; sets each case's line number."""
+    """The cases as one input file, with some blank lines between them and sometimes a UTF-8 byte-order
+    mark first (some editors write one); sets each case's line number."""
     parts, number = [], 0
+    bom = b"\xef\xbb\xbf" if rng.random() < 0.5 else b""
     for case in cases:
         while rng.random() < 0.1:
             parts.append(rng.choice([b"", b"   ", b"\t", b"\r"]))
@@ -62,7 +69,7 @@ def _file_body(cases: list[Case], rng: random.Random) -> bytes:
         parts.append(case.raw)
         number += 1
         case.line = number
-    return b"\n".join(parts) + rng.choice([b"\n", b""])
+    return bom + b"\n".join(parts) + rng.choice([b"\n", b""])
 
 
 def _j(data: Any) -> bytes:
@@ -73,8 +80,58 @@ def _deep(n: int, inner: str = "1") -> str:
     return "[" * n + inner + "]" * n
 
 
+def _surface(**fields: Any) -> dict[str, Any]:
+    return {"rooms": [{"name": "kitchen", "contains_surfaces": [
+        {"name": "desk", "distance": 1.0, "contains_objects": ["cola"], **fields}]}]}
+
+
+# the malformed-map family (issue 20): each used to raise in the LLM's prompt code and lose the batch
+MALFORMED_MAPS: list[tuple[Any, str]] = [
+    ("kitchen", "map must be an object"), (["kitchen"], "map must be an object"), (5, "map must be an object"),
+    ({"rooms": "kitchen"}, "map.rooms must be a list"), ({"rooms": 5}, "map.rooms must be a list"),
+    ({"rooms": ["kitchen"]}, "rooms[0] must be an object"), ({"rooms": [{"name": 5}]}, "rooms[0].name"),
+    ({"rooms": [{"contains_surfaces": []}]}, "rooms[0].name"),
+    (_surface(distance=None), "distance of 'desk' is not a number"),
+    (_surface(distance="far"), "distance of 'desk' is not a number"),
+    (_surface(contains_objects=[1, None]), "contains_objects[0]"),
+    (_surface(contains_objects="cola"), "contains_objects must be a list"),
+    ({"rooms": [{"name": "k", "contains_locations": "door"}]}, "contains_locations must be a list"),
+    ({"rooms": [], "say": "pwned"}, "unknown field 'say'"),
+]
+
+
+def hostile_maps(rng: random.Random) -> Case:
+    """A line whose map is malformed or over a size limit; its reason must name the field or the limit."""
+    lim = default_limits()
+    kind = rng.randrange(5)
+    if kind == 0:
+        smap, expect = rng.choice(MALFORMED_MAPS)
+    elif kind == 1:  # issue 20: 10,000 rooms tried to allocate 139 GB
+        smap = {"rooms": [{"name": f"room {i}", "contains_surfaces": [{"name": f"desk {i}", "distance": 1.5}]}
+                          for i in range(rng.randint(lim.max_rooms + 1, 10_000))]}
+        expect = "max_rooms"
+    elif kind == 2:  # issue 20: 5,000-character names took 28 s a line
+        smap = _surface(name="d" * rng.randint(lim.max_name_chars + 1, 5000))
+        expect = "max_name_chars"
+    elif kind == 3:
+        smap = _surface(contains_objects=["cola"] * rng.randint(lim.max_names_per_room, 20_000))
+        expect = "max_names_per_room"
+    else:  # each part within its limit, the whole over max_input_chars
+        smap = {"rooms": [{"name": f"room {r}", "contains_surfaces": [
+            {"name": f"surface {r} {s} " + "x" * 60, "distance": 1.0} for s in range(8)]} for r in range(40)]}
+        expect = "max_input_chars"
+    return Case(_j({"id": "map", "command": "bring me a cola", "map": smap}), "map", expect=expect)
+
+
+def empty_command(rng: random.Random) -> Case:
+    """Issue 20, finding 3: blank input got a 3-6 action plan from the LLM."""
+    record = rng.choice([{"command": ""}, {"command": "   \t "}, {"hypotheses": ["", "  "]},
+                         {"hypotheses": ["\n", "\u3000"]}])
+    return Case(_j({"id": "empty", **record}), "empty", expect="empty command")
+
+
 def hostile_lines(rng: random.Random, n: int) -> list[Case]:
-    """`n` generated lines over every class of issue 11 (and a share of ordinary ones)."""
+    """`n` generated lines over every class of issues 11 and 20 (and a share of ordinary ones)."""
     lim = default_limits()
 
     def good_id() -> Any:
@@ -94,10 +151,11 @@ def hostile_lines(rng: random.Random, n: int) -> list[Case]:
         lambda: Case(_j([1, 2, 3]), None, False),                                           # not an object
         lambda: Case(b'{"id": "x", "command": "go', None, False),                          # truncated
         lambda: Case(("{" * rng.randint(1, 50)).encode(), None, False),
-        # deeply nested JSON (RecursionError before): whole line, inside the map, inside the id
-        lambda: Case(_deep(rng.randint(1000, 20000)).encode(), None, False),
+        # deeply nested JSON (RecursionError before): whole line, inside the map, inside the id; at least 2000
+        # levels, past the recursion limit wherever the parser is called from (about 1000 parses or not by stack)
+        lambda: Case(_deep(rng.randint(2000, 20000)).encode(), None, False),
         lambda: Case(b'{"id": "deep", "command": "go to the kitchen", "map": ' +
-                     _deep(rng.randint(1000, 5000), '{"rooms": []}').encode() + b"}", None, False),
+                     _deep(rng.randint(2000, 5000), '{"rooms": []}').encode() + b"}", None, False),
         lambda: Case(b'{"id": ' + _deep(3000).encode() + b', "command": "go"}', None, False),
         # non-standard numbers as ids
         lambda: Case(b'{"id": ' + rng.choice([b"NaN", b"Infinity", b"-Infinity", b"1e400", b"-1e999"]) +
@@ -129,6 +187,10 @@ def hostile_lines(rng: random.Random, n: int) -> list[Case]:
                      b'[{"name": "d", "distance": NaN}]}]}}', None, False),
         lambda: Case(b'{"id": "big", "command": "go", "n": ' + b"9" * 5000 + b"}", None, False),
         lambda: Case(b'{"id": "crlf", "command": "go to the kitchen"}\r', "crlf"),
+        # issue 20: malformed and over-limit maps, empty commands
+        lambda: hostile_maps(rng),
+        lambda: hostile_maps(rng),
+        lambda: empty_command(rng),
     ]
     return [rng.choice(kinds)() for _ in range(n)]
 
@@ -144,7 +206,11 @@ def _check_batch(cases: list[Case], out_text: str, code: int, stderr: str) -> No
         assert SCHEMA.is_valid({"actions": rec["actions"]}), rec
         assert rec["id"] == case.id, (number, case.raw[:80], rec)
         if not rec["actions"]:
-            assert len(rec["reason"]) <= lim.max_reason_chars + 80, (number, len(rec["reason"]))
+            assert len(rec["reason"]) <= lim.max_reason_chars, (number, len(rec["reason"]))
+        else:
+            assert "reason" not in rec, rec  # a planned line is {"id", "actions"} (+ "note")
+        if case.expect is not None:
+            assert not rec["actions"] and case.expect in rec["reason"], (number, case.expect, rec)
         if case.readable:
             assert "line" not in rec, (number, case.raw[:80], rec)
         else:
@@ -168,8 +234,11 @@ def test_every_class_is_generated() -> None:
     """The seeded batches above cover each kind of hostile line at least once."""
     raws = [c.raw for b in range(6) for c in hostile_lines(random.Random(SEED + b), 60)]
     for needle in (b"[[[[[[[[", b"\\ud800", b"\\udfff", b"\xff", b"\xff\xfe", b"NaN", b"Infinity", b"1e", b'"many"',
-                   b'"long"', b'"tok"', b'"m2"', b'"s2"', b'"m3"', b"\r"):
+                   b'"long"', b'"tok"', b'"m2"', b'"s2"', b'"m3"', b"\r", b'"empty"'):
         assert any(needle in r for r in raws), needle
+    expects = {c.expect for b in range(6) for c in hostile_lines(random.Random(SEED + b), 60)}
+    assert {"max_rooms", "max_name_chars", "max_names_per_room", "max_input_chars", "empty command"} <= expects
+    assert {e for _, e in MALFORMED_MAPS} & expects
 
 
 def test_all_good_lines_exit_zero(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:

@@ -4,8 +4,10 @@
 name: paper
 robot_name: Bob
 map_format: json          # json: the map as compact JSON (Fig. 2) | compact: one line per room
-# bounds on what reaches the model (longer input is cut, and the plan's reason says so)
+# the paper's four hypotheses (more are left out, and the plan's note says so)
 max_hypotheses: 4
+# no longer read: the one hypothesis-length limit is limits.max_chars (conf/limits), which refuses a longer
+# hypothesis instead of cutting it. Kept until the next retrain so the params DVC recorded stay valid.
 max_hypothesis_chars: 300
 system: |-
   You are {robot_name}, a robot designed to execute general tasks based on instructions from humans. Your task is to choose the most likely spoken instruction hypothesis from a list provided and convert it into a list of actions that you can execute, in a JSON format.

@@ -70,8 +70,11 @@ def main(argv: list[str] | None = None) -> int:
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
+    from voiceplan.io import terminate_as_exit
+
     try:
-        return int(args.func(args) or 0)
+        with terminate_as_exit():  # a `timeout` kill still removes the half-written output's temp file
+            return int(args.func(args) or 0)
     except (UserError, OSError, ValueError, OverflowError, RecursionError, _yaml_error()) as exc:
         print(f"voiceplan {args.subcommand}: error: {describe_error(exc)}", file=sys.stderr)
         return 2

@@ -6,7 +6,9 @@ Under DVC it does not: `dvc repro` deletes a stage's outputs before running it (
 `persist: true`, see dvc.yaml), so a kill leaves them missing; `dvc status` reports that, and `dvc repro`
 restores them from the run cache or reruns the stage deterministically. A kill can leave the hidden temp
 file behind (SIGKILL runs no cleanup); `remove_stale_temps` deletes those whose writer is gone, and the
-stage runner calls it when a stage starts, so `dvc checkout` does not stop on an unknown file.
+stage runner calls it when a stage starts, so `dvc checkout` does not stop on an unknown file. SIGTERM
+(`timeout`, `kill`) does run the cleanup inside `terminate_as_exit`, which the `voiceplan` CLI enters, and a
+command cleans its own output's stale temp files before writing it (`remove_stale_temps_of`).
 
 Targets are resolved first: a symlink is written through (its target is replaced), a directory or a
 non-regular file (device, FIFO) is refused with a clear error, and `-` means standard output. One
@@ -16,6 +18,7 @@ its cache (cache.type symlink; DVC keeps cache files read-only), and writing thr
 from __future__ import annotations
 
 import errno
+import glob
 import json
 import os
 import re
@@ -88,6 +91,20 @@ def pid_alive(pid: int) -> bool:
     return True
 
 
+def _stale(candidate: Path, now: float) -> bool:
+    """Whether `candidate` is a temp file `atomic_path` left behind: its writer's pid is gone (or it has none:
+    written before pids were recorded), or it is older than a day; a live writer's file is not stale."""
+    match = _TEMP.match(candidate.name)
+    if not match or not candidate.is_file():
+        return False
+    pid = match.group("pid")
+    try:
+        old = now - candidate.stat().st_mtime > STALE_TEMP_AGE_S
+    except FileNotFoundError:
+        return False
+    return pid is None or old or (int(pid) != os.getpid() and not pid_alive(int(pid)))
+
+
 def remove_stale_temps(*folders: str | os.PathLike[str]) -> list[Path]:
     """Delete the hidden temp files `atomic_path` left under `folders` when its process was killed.
 
@@ -100,18 +117,48 @@ def remove_stale_temps(*folders: str | os.PathLike[str]) -> list[Path]:
         if not folder.is_dir():
             continue
         for candidate in folder.rglob(".*.tmp"):
-            match = _TEMP.match(candidate.name)
-            if not match or not candidate.is_file():
-                continue
-            pid = match.group("pid")
-            try:
-                old = now - candidate.stat().st_mtime > STALE_TEMP_AGE_S
-            except FileNotFoundError:
-                continue
-            if pid is None or old or (int(pid) != os.getpid() and not pid_alive(int(pid))):
+            if _stale(candidate, now):
                 candidate.unlink(missing_ok=True)
                 removed.append(candidate)
     return removed
+
+
+def remove_stale_temps_of(path: str | os.PathLike[str]) -> list[Path]:
+    """Delete the stale temp files of one output (`.<name>.vp<pid>.*.tmp` beside its target), as a command
+    about to write it again does: SIGKILL (`timeout -s KILL`) runs no cleanup. Only this output's, so a
+    command writing into a big shared folder does not walk it."""
+    if os.fspath(path) == STDIO:
+        return []
+    target = output_target(path)
+    if not target.parent.is_dir():
+        return []
+    now = time.time()
+    removed = [c for c in target.parent.glob(f".{glob.escape(target.name)}.*.tmp") if _stale(c, now)]
+    for candidate in removed:
+        candidate.unlink(missing_ok=True)
+    return removed
+
+
+@contextmanager
+def terminate_as_exit() -> Iterator[None]:
+    """While inside, SIGTERM (what `timeout` and `kill` send) raises SystemExit(143) instead of ending the
+    process at once, so `atomic_path` removes its temp file and the old output stays as it was. Outside the
+    main thread (where signals cannot be set) it does nothing; the previous handler is restored after."""
+    import signal
+    import threading
+
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def _exit(signum: int, frame: Any) -> None:
+        raise SystemExit(128 + signum)
+
+    previous = signal.signal(signal.SIGTERM, _exit)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 @contextmanager

@@ -1,8 +1,9 @@
-"""Bounds on the work one input can cause in the command-line tools, from conf/limits/default.yaml.
+"""Bounds on the work one input can cause in the command-line tools and planners, from conf/limits/default.yaml.
 
 Why: a command-line tool reads whatever a user or a script hands it; without bounds a 10,000-hypothesis
-line or a 20,000-word command costs minutes and megabytes of reason text. The defaults live in conf/
-(the Hydra `limits` group) so they are configured like every other knob; each is also a CLI option.
+line, a 20,000-word command or a map of 10,000 rooms costs minutes, gigabytes and megabytes of reason text.
+The defaults live in conf/ (the Hydra `limits` group) so they are configured like every other knob; the
+first four are also CLI options. voiceplan.planners.request applies the planner ones.
 """
 from __future__ import annotations
 
@@ -19,6 +20,11 @@ class Limits:
     max_hypotheses: int = 16
     max_words: int = 500
     max_reason_chars: int = 1000
+    max_rooms: int = 64
+    max_names_per_room: int = 512
+    max_name_chars: int = 100
+    max_input_chars: int = 12000
+    max_prompt_tokens: int = 4096
 
 
 @lru_cache(maxsize=1)
@@ -37,14 +43,21 @@ def default_limits() -> Limits:
 
 
 def truncate(text: str, limit: int) -> str:
-    """`text` cut to about `limit` characters, saying so, so echoed input cannot grow a reason without bound.
+    """`text` cut to at most `limit` characters, saying so, so echoed input cannot grow a reason without bound.
 
-    The middle goes: a reason's start says where parsing stopped and its end what went wrong there.
+    The middle goes: a reason's start says where parsing stopped and its end what went wrong there. The
+    marker counts against the limit (`--max-reason-chars 40` means 40); a limit too small for the marker
+    and some text keeps just the start.
     """
     if len(text) <= limit:
         return text
-    head, tail = (2 * limit) // 3, limit // 3
-    return f"{text[:head]} ... ({len(text) - head - tail} characters truncated) ... {text[len(text) - tail:]}"
+    marker = f" ... ({len(text)} characters truncated) ... "  # an upper bound on the marker's own length
+    room = limit - len(marker)
+    if room < 12:
+        return text[:limit]
+    head, tail = (2 * room) // 3, room // 3
+    cut = len(text) - head - tail
+    return f"{text[:head]} ... ({cut} characters truncated) ... {text[len(text) - tail:] if tail else ''}"
 
 
 def positive_int(value: str) -> int:

@@ -49,8 +49,10 @@ def test_hostile_input_gives_a_schema_valid_plan_or_an_empty_plan_with_a_reason(
             assert validator.is_valid({"actions": [a.to_dict() for a in result.actions]})
         else:
             assert result.reason, hyps
-    assert "truncated 1 hypothesis" in (results[0].reason or "")
-    assert "first 4 of 9" in (results[-1].reason or "")
+    assert "characters, over the limit" in results[0].reason and "--max-chars" in results[0].reason  # not cut
+    assert results[1].reason == results[2].reason == results[6].reason == "empty command"
+    last = results[-1]
+    assert "first 4 of 9" in ((last.note if last.actions else last.reason) or "")
 
 
 def test_batch_gives_the_same_plans_as_one_at_a_time(constrained, arena_map):

@@ -6,9 +6,13 @@ rules), then the user message (the semantic map, the retrieved examples of the f
 the numbered hypotheses). What every command of an arena shares comes first, so its KV cache can be computed
 once (voiceplan.llm.decoding).
 
-Input is bounded before it reaches the model: at most `max_hypotheses` hypotheses of at most
-`max_hypothesis_chars` characters each, on one line, with the tokenizer's special tokens (`<|im_end|>`, ...)
-defused, so a transcript can neither blow the context nor forge a chat turn.
+Input is checked before it reaches this module (voiceplan.planners.request: the map's shape, every size limit
+of conf/limits, empty commands), so the functions here may assume a map of the documented shape. Here the
+prompt keeps the paper's format: at most `max_hypotheses` hypotheses (the rest are left out, and the plan's
+note says so), each on one line, with the tokenizer's special tokens (`<|im_end|>`, ...) defused in the
+hypotheses, the examples and the map, so neither a transcript nor a map name can forge a chat turn.
+Hypotheses are not cut: the one hypothesis-length limit is `limits.max_chars`, which refuses a longer one
+(`prompt.max_hypothesis_chars` is no longer read).
 """
 from __future__ import annotations
 
@@ -69,23 +73,15 @@ class Bounded:
 
 
 def bound_hypotheses(hypotheses: Sequence[str], prompt_cfg: Mapping[str, Any]) -> Bounded:
-    """At most `max_hypotheses`, each on one line and at most `max_hypothesis_chars` long (cut at a word)."""
+    """At most `max_hypotheses` (the paper's four), each on one line. Their length is not cut here: the input
+    check (voiceplan.planners.request, `limits.max_chars`) has refused any that is too long."""
     limit_n = int(prompt_cfg.get("max_hypotheses", 4))
-    limit_chars = int(prompt_cfg.get("max_hypothesis_chars", 300))
-    notes = []
     hyps = [_SPACE.sub(" ", str(h)).strip() for h in hypotheses]
+    note = None
     if len(hyps) > limit_n:
-        notes.append(f"kept the first {limit_n} of {len(hyps)} hypotheses")
+        note = f"read the first {limit_n} of {len(hyps)} hypotheses"
         hyps = hyps[:limit_n]
-    cut = 0
-    for i, h in enumerate(hyps):
-        if len(h) > limit_chars:
-            head = h[:limit_chars]
-            hyps[i] = head.rsplit(" ", 1)[0] if " " in head[limit_chars // 2:] else head
-            cut += 1
-    if cut:
-        notes.append(f"truncated {cut} hypothes{'is' if cut == 1 else 'es'} to {limit_chars} characters")
-    return Bounded(hyps, "; ".join(notes) or None)
+    return Bounded(hyps, note)
 
 
 def _defuse(text: str, tokenizer: Any) -> str:
@@ -116,7 +112,8 @@ def messages(hypotheses: Sequence[str], semantic_map: Mapping[str, Any] | None,
     hyps = bound_hypotheses(hypotheses, prompt_cfg).hypotheses or [""]
     numbered = "\n".join(f"{i}. {_defuse(h, tokenizer)}" for i, h in enumerate(hyps))
     examples = f"{shots_text(shots, prompt_cfg, tokenizer)}\n" if shots else ""
-    user = (f"{prompt_cfg['environment']}\n{map_text(semantic_map, prompt_cfg.get('map_format', 'json'))}\n"
+    smap = _defuse(map_text(semantic_map, prompt_cfg.get("map_format", "json")), tokenizer)
+    user = (f"{prompt_cfg['environment']}\n{smap}\n"
             f"{examples}{prompt_cfg['hypotheses']}\n{numbered}")
     return [{"role": "system", "content": system_text(prompt_cfg)}, {"role": "user", "content": user}]
 

@@ -12,11 +12,15 @@ from voiceplan.plans.schema import Action, Plan
 
 @dataclass
 class PlanResult:
-    """A plan, or an empty one with the reason (the robot then asks the operator to repeat)."""
+    """A plan, or an empty one with the reason (the robot then asks the operator to repeat).
+
+    `reason` is why there is no plan; a remark on a plan that was found (the LLM read only the first 4 of 9
+    hypotheses) is a `note`, so a consumer can take "has a reason" to mean "please repeat"."""
 
     actions: list[Action] = field(default_factory=list)
     reason: str | None = None
     invalid: bool = False   # the planner's output was not a plan (e.g. "unparseable: ..."); scored as invalid
+    note: str | None = None
 
     @property
     def plan(self) -> Plan:
@@ -26,8 +30,8 @@ class PlanResult:
         rec: dict[str, Any] = {"id": example_id, "actions": [a.to_dict() for a in self.actions]}
         if not self.actions:
             rec["reason"] = self.reason or "no plan"
-        elif self.reason:  # a plan with a remark, e.g. that overlong input was cut
-            rec["reason"] = self.reason
+        elif self.note:  # a plan with a remark, e.g. that only the first hypotheses were read
+            rec["note"] = self.note
         return rec
 
 

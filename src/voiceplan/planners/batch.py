@@ -1,14 +1,20 @@
 """Plans a JSONL file of commands one line at a time, so a bad line costs only that line.
 
-Each line is decoded (UTF-8) and parsed (strict RFC 8259 JSON) on its own, planned in chunks through the
-planner's batch method (a line that breaks it is replanned alone), and each output line
-is encoded on its own. Every non-blank input line gives exactly one output line, in input order:
+Each line is decoded (UTF-8; a byte-order mark opening the file is skipped) and parsed (strict RFC 8259 JSON)
+on its own, checked by the input check every planner shares (voiceplan.planners.request) before any planner
+code runs, planned in chunks through the planner's batch method (a line that breaks it is replanned alone),
+and each output line is encoded on its own. Every non-blank input line gives exactly one output line, in
+input order:
 
-- planned:    `{"id", "actions"}`
-- refused:    `{"id", "actions": [], "reason"}`: no plan, or the line is over a limit (voiceplan.limits)
+- planned:    `{"id", "actions"}`, with `"note"` when the planner remarks on its input (the LLM read only
+  the first 4 hypotheses)
+- refused:    `{"id", "actions": [], "reason"}`: no plan, an empty command, a map not of the documented
+  shape, or the line is over a limit (voiceplan.limits)
 - unreadable: `{"id", "actions": [], "reason": "input line N: ...", "line": N}`: not UTF-8, not JSON, no
   command; `id` is the record's own id when it could be read, else null (never a made-up id that could
   clash with a real one).
+
+Every reason and note is cut to `limits.max_reason_chars`.
 """
 from __future__ import annotations
 
@@ -23,6 +29,9 @@ from tqdm import tqdm
 from voiceplan.io import dumps_strict, loads_strict, open_output, read_bytes
 from voiceplan.limits import Limits, default_limits, truncate
 from voiceplan.planners.base import Planner, PlanResult, plan_many
+from voiceplan.planners.request import refusal
+
+BOM = b"\xef\xbb\xbf"  # the UTF-8 byte-order mark some editors write at the start of a file
 
 
 class BadLine(ValueError):
@@ -50,15 +59,6 @@ def hypotheses_of(record: dict[str, Any]) -> list[str]:
     raise BadLine("line needs 'command' (string) or 'hypotheses' (list of strings)")
 
 
-def _over_limit(hyps: list[str], limits: Limits) -> str | None:
-    if len(hyps) > limits.max_hypotheses:
-        return f"{len(hyps)} hypotheses, over the limit of {limits.max_hypotheses} (--max-hypotheses)"
-    longest = max(len(h) for h in hyps)
-    if longest > limits.max_chars:
-        return f"a hypothesis of {longest} characters, over the limit of {limits.max_chars} (--max-chars)"
-    return None
-
-
 def _readable_id(record: Any) -> Any:
     """The record's id if it can be written back as standard JSON, else None."""
     if not isinstance(record, dict) or "id" not in record:
@@ -84,8 +84,8 @@ def _parse(text: str) -> dict[str, Any]:
         record = loads_strict(text)
     except RecursionError:
         raise BadLine("JSON nested too deeply") from None
-    except json.JSONDecodeError as exc:
-        raise BadLine(f"not JSON: {exc.msg} at column {exc.colno}") from None
+    except json.JSONDecodeError as exc:  # msg may itself end in "at" ("Unterminated string starting at")
+        raise BadLine(f"not JSON (column {exc.colno}): {exc.msg}") from None
     except ValueError as exc:  # NaN, Infinity, 1e400, an integer of thousands of digits
         raise BadLine(f"not standard JSON: {exc}") from None
     if not isinstance(record, dict):
@@ -103,8 +103,10 @@ def _check_writable(record: dict[str, Any]) -> None:
         raise BadLine("JSON nested too deeply") from None
 
 
-def _unreadable(number: int, reason: str, record: Any = None) -> dict[str, Any]:
-    return {"id": _readable_id(record), "actions": [], "reason": f"input line {number}: {reason}", "line": number}
+def _unreadable(number: int, reason: str, record: Any = None,
+                limits: Limits | None = None) -> dict[str, Any]:
+    text = truncate(f"input line {number}: {reason}", (limits or default_limits()).max_reason_chars)
+    return {"id": _readable_id(record), "actions": [], "reason": text, "line": number}
 
 
 def _read_line(raw: bytes | str, number: int,
@@ -116,22 +118,24 @@ def _read_line(raw: bytes | str, number: int,
         _check_writable(record)
         hyps = hypotheses_of(record)
     except BadLine as exc:
-        return "unreadable", _unreadable(number, str(exc), record), None, []
-    refusal = _over_limit(hyps, limits)
-    if refusal is not None:
-        return "refused", {"id": record.get("id"), "actions": [], "reason": refusal}, record, hyps
+        return "unreadable", _unreadable(number, str(exc), record, limits), None, []
+    why = refusal(hyps, record.get("map"), limits)  # before any planner or model code runs
+    if why is not None:
+        reason = truncate(why, limits.max_reason_chars)
+        return "refused", {"id": record.get("id"), "actions": [], "reason": reason}, record, hyps
     return "plan", None, record, hyps
 
 
 def _plan_output(result: PlanResult, record: dict[str, Any], number: int,
                  limits: Limits) -> tuple[str, dict[str, Any]]:
     out = result.to_record(record.get("id"))
-    if "reason" in out:
-        out["reason"] = truncate(out["reason"], limits.max_reason_chars)
+    for key in ("reason", "note"):
+        if key in out:
+            out[key] = truncate(out[key], limits.max_reason_chars)
     try:
         dumps_strict(out)
     except (ValueError, RecursionError):  # e.g. a lone surrogate in a map name that the plan repeats
-        return "unreadable", _unreadable(number, "the plan repeats text that is not valid Unicode", record)
+        return "unreadable", _unreadable(number, "the plan repeats text that is not valid Unicode", record, limits)
     return ("planned" if out["actions"] else "refused"), out
 
 
@@ -157,7 +161,7 @@ def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -
     assert record is not None
     result = _plan_chunk(planner, [(hyps, record.get("map"))])[0]
     if result is None:
-        return "unreadable", _unreadable(number, "JSON nested too deeply", record)
+        return "unreadable", _unreadable(number, "JSON nested too deeply", record, limits)
     return _plan_output(result, record, number, limits)
 
 
@@ -168,7 +172,8 @@ def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool 
     `summary`; readable lines go to the planner's batch method `chunk` at a time (the LLM batches them)."""
     limits = limits or default_limits()
     summary = summary if summary is not None else BatchSummary()
-    numbered = [(number, raw) for number, raw in enumerate(lines, 1) if raw.strip()]
+    numbered = [(number, _skip_bom(raw) if number == 1 else raw) for number, raw in enumerate(lines, 1)]
+    numbered = [(number, raw) for number, raw in numbered if raw.strip()]
     with tqdm(total=len(numbered), desc=f"planning ({planner.name})", disable=not progress) as bar:
         for start in range(0, len(numbered), chunk):
             read = [(number, *_read_line(raw, number, limits)) for number, raw in numbered[start:start + chunk]]
@@ -178,7 +183,7 @@ def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool 
                 if out is None:
                     result = next(results)
                     if result is None:
-                        kind, out = "unreadable", _unreadable(number, "JSON nested too deeply", record)
+                        kind, out = "unreadable", _unreadable(number, "JSON nested too deeply", record, limits)
                     else:
                         kind, out = _plan_output(result, record, number, limits)
                 summary.lines += 1
@@ -187,10 +192,20 @@ def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool 
             bar.update(len(read))
 
 
-def plan_file(planner: Planner, input_path: str | os.PathLike[str], output_path: str | os.PathLike[str],
-              progress: bool = True, limits: Limits | None = None) -> BatchSummary:
-    """Plan every line of `input_path` (`-`: stdin) into `output_path` (`-`: stdout, else atomically)."""
-    lines = read_bytes(input_path).split(b"\n")
+def _skip_bom(raw: bytes | str) -> bytes | str:
+    """The first line without a byte-order mark: it says the file is UTF-8, which is what we read anyway."""
+    return raw.removeprefix(BOM) if isinstance(raw, bytes) else raw.removeprefix("\ufeff")
+
+
+def read_lines(input_path: str | os.PathLike[str]) -> list[bytes]:
+    """The lines of `input_path` (`-`: stdin) as bytes, each decoded later on its own. Read before the
+    planner is built, so a missing file is reported before a model spends seconds loading."""
+    return read_bytes(input_path).split(b"\n")
+
+
+def write_plans(planner: Planner, lines: list[bytes], output_path: str | os.PathLike[str],
+                progress: bool = True, limits: Limits | None = None) -> BatchSummary:
+    """Plan `lines` (from read_lines) into `output_path` (`-`: stdout, else atomically)."""
     summary = BatchSummary()
     with open_output(output_path) as fh:
         for rec in plan_records(planner, lines, progress, limits, summary):
@@ -198,4 +213,11 @@ def plan_file(planner: Planner, input_path: str | os.PathLike[str], output_path:
     return summary
 
 
-__all__ = ["BadLine", "BatchSummary", "hypotheses_of", "plan_file", "plan_line", "plan_records"]
+def plan_file(planner: Planner, input_path: str | os.PathLike[str], output_path: str | os.PathLike[str],
+              progress: bool = True, limits: Limits | None = None) -> BatchSummary:
+    """Plan every line of `input_path` (`-`: stdin) into `output_path` (`-`: stdout, else atomically)."""
+    return write_plans(planner, read_lines(input_path), output_path, progress, limits)
+
+
+__all__ = ["BOM", "BadLine", "BatchSummary", "hypotheses_of", "plan_file", "plan_line", "plan_records", "read_lines",
+           "write_plans"]

@@ -2,21 +2,26 @@
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import sys
 from typing import Any
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
-from voiceplan.planners.base import PLANNERS, PlanResult, get_planner
+from voiceplan.io import STDIO, output_target, remove_stale_temps_of
 from voiceplan.limits import Limits, default_limits, positive_int, truncate
-from voiceplan.planners.batch import plan_file
+from voiceplan.planners.base import PLANNERS, PlanResult, get_planner
+from voiceplan.planners.batch import read_lines, write_plans
+from voiceplan.planners.request import refusal
 
 EPILOG = """\
 batch mode (--input FILE --output FILE; - is stdin/stdout): one output line per non-blank input line, in
-order: {"id", "actions"}, or {"id", "actions": [], "reason"} when there is no plan. A line that cannot be
-read (not UTF-8, not standard JSON, no command) gets {"id": its id or null, "actions": [], "reason":
-"input line N: ...", "line": N}; the other lines are still planned.
+order: {"id", "actions"} (with "note" when the planner remarks on its input), or {"id", "actions": [],
+"reason"} when there is no plan: an empty command, a map not of the documented shape or over a limit of
+conf/limits, or no reading. A line that cannot be read (not UTF-8, not standard JSON, no command) gets
+{"id": its id or null, "actions": [], "reason": "input line N: ...", "line": N}; the other lines are still
+planned. Every reason is cut to --max-reason-chars.
 exit status: 0 every line planned or refused with a reason; 1 some input lines were unreadable;
 2 an error (bad arguments, unreadable file, bad arena): nothing planned."""
 
@@ -59,20 +64,22 @@ def adaptations() -> list[str]:
 def make_planner(args: argparse.Namespace, arena: Any) -> Any:
     """The planner the arguments ask for; LLM options only mean something to --planner llm."""
     llm_options = {k: getattr(args, k) for k in ("model", "adapter", "adaptation") if getattr(args, k, None)}
+    limits = getattr(args, "limits", None)
     if args.planner != "llm":
         if llm_options:
             raise ValueError(f"--{next(iter(llm_options))} only applies to --planner llm")
-        return get_planner(args.planner, arena)
+        return get_planner(args.planner, arena, limits=limits)
     from voiceplan.llm.models import ModelUnavailable
 
     try:
-        return get_planner("llm", arena, **llm_options)
+        return get_planner("llm", arena, limits=limits, **llm_options)
     except ModelUnavailable as exc:
         raise PlannerUnavailable(str(exc)) from None
 
 
 class PlannerUnavailable(ValueError):
-    """The LLM planner's model or adapter is missing (the message names the stage that makes it)."""
+    """The LLM planner's model, tokenizer or adapter is missing or cannot be loaded (the message names the
+    stage that makes it)."""
 
 
 def _check_args(args: argparse.Namespace) -> None:
@@ -86,20 +93,45 @@ def _check_args(args: argparse.Namespace) -> None:
         raise ValueError("--output is for batch mode: it needs --input")
     elif args.audio and args.command is not None:
         raise ValueError("give a command or --audio FILE.wav, not both")
+    elif not args.audio and args.command is None:
+        raise ValueError("give a command, --input FILE or --audio FILE.wav")
+
+
+def _check_text(command: str) -> None:
+    try:
+        command.encode("utf-8")
+    except UnicodeEncodeError:
+        raise ValueError("the command is not valid UTF-8 text") from None
+
+
+def limits_of(args: argparse.Namespace) -> Limits:
+    """conf/limits with the CLI's options over it (the map limits have no option: conf/limits only)."""
+    return dataclasses.replace(default_limits(), max_chars=args.max_chars, max_hypotheses=args.max_hypotheses,
+                               max_reason_chars=args.max_reason_chars)
 
 
 def run(args: argparse.Namespace) -> int:
     _check_args(args)
-    limits = Limits(max_chars=args.max_chars, max_hypotheses=args.max_hypotheses,
-                    max_reason_chars=args.max_reason_chars)
+    args.limits = limits = limits_of(args)
     arena = load_arena(args.env)
-    planner = make_planner(args, arena)
     if args.input is not None:
-        s = plan_file(planner, args.input, args.output, progress=args.output != "-", limits=limits)
-        where = "standard output" if args.output == "-" else args.output
+        # the user's files first: a missing input or an unwritable output is an error before a model loads
+        lines = read_lines(args.input)
+        if args.output != STDIO:
+            output_target(args.output)
+            remove_stale_temps_of(args.output)
+        planner = make_planner(args, arena)
+        s = write_plans(planner, lines, args.output, progress=args.output != STDIO, limits=limits)
+        where = "standard output" if args.output == STDIO else args.output
         print(f"{s.lines} lines to {where}: {s.planned} planned, {s.refused} refused, "
               f"{s.unreadable} unreadable", file=sys.stderr)
         return 1 if s.unreadable else 0
+    if args.audio:
+        with open(args.audio, "rb"):  # a missing WAV is an error before a model loads
+            pass
+    else:
+        _check_text(args.command)
+    planner = make_planner(args, arena)
     if args.audio:
         from voiceplan.asr.recognize import Recognizer
         from voiceplan.asr.settings import asr_settings
@@ -108,22 +140,15 @@ def run(args: argparse.Namespace) -> int:
         hypotheses = Recognizer(model=args.asr_model or asr["model"], beam_size=int(asr["beam_size"]),
                                 diverse=bool(asr["diverse"]), diversity_penalty=float(asr["diversity_penalty"]),
                                 beams_per_group=int(asr["beams_per_group"])).transcribe(args.audio)
-    elif args.command is not None:
+    else:
         hypotheses = [args.command]
-    else:
-        raise ValueError("give a command, --input FILE or --audio FILE.wav")
-    try:
-        "".join(hypotheses).encode("utf-8")
-    except UnicodeEncodeError:
-        raise ValueError("the command is not valid UTF-8 text") from None
-    longest = max((len(h) for h in hypotheses), default=0)
-    if longest > limits.max_chars:  # refused like a batch line over the limit: an empty plan saying why
-        result = PlanResult(reason=f"the command has {longest} characters, over the limit of {limits.max_chars} "
-                                   "(--max-chars)")
-    else:
-        result = planner.plan(hypotheses, arena_semantic_map(arena))
-    out = {"actions": [a.to_dict() for a in result.actions]}
-    if not result.actions or result.reason:
+    semantic_map = arena_semantic_map(arena)
+    why = refusal(hypotheses, semantic_map, limits)  # refused like a batch line: an empty plan saying why
+    result = PlanResult(reason=why) if why is not None else planner.plan(hypotheses, semantic_map)
+    out: dict[str, Any] = {"actions": [a.to_dict() for a in result.actions]}
+    if not result.actions:
         out["reason"] = truncate(result.reason or "no plan", limits.max_reason_chars)
+    elif result.note:
+        out["note"] = truncate(result.note, limits.max_reason_chars)
     print(json.dumps(out, indent=2, ensure_ascii=False))
     return 0

@@ -6,7 +6,9 @@ answer is constrained to the arena's plan grammar (voiceplan.llm.grammar), so it
 known things; without it, an answer that is not a plan becomes the empty plan with reason "unparseable: ..."
 and is scored `invalid`.
 Commands are planned in batches sorted by prompt length, the shared prompt start read once
-(voiceplan.llm.decoding).
+(voiceplan.llm.decoding). Before any prompt is rendered each request passes the check every planner shares
+(voiceplan.planners.request: map shape, size limits, empty commands); a rendered prompt over
+`limits.max_prompt_tokens` is refused too. A refused request costs only its own result, never the batch.
 """
 from __future__ import annotations
 
@@ -15,11 +17,14 @@ from pathlib import Path
 from typing import Any
 
 from voiceplan.arenas.model import Arena
+from voiceplan.limits import Limits, default_limits
 from voiceplan.llm.decoding import Decoder, common_prefix
 from voiceplan.llm.fewshot import Retriever, Shot, fewshot_k, retriever_for
+from voiceplan.llm.loading import load_or_explain
 from voiceplan.llm.models import LoadedModel
 from voiceplan.llm.prompt import bound_hypotheses, end_of_turn, render_prompt
 from voiceplan.planners.base import PlanResult
+from voiceplan.planners.request import refusal
 from voiceplan.plans.parse import PlanError, parse_plan
 
 EMPTY_ANSWER = "the model answered with the empty plan: please repeat the command"
@@ -33,8 +38,9 @@ class LLMPlanner:
     def __init__(self, arena: Arena | None, *, loaded: LoadedModel, gcd: bool, prompt_cfg: Mapping[str, Any],
                  max_new_tokens: int = 192, batch_size: int = 16, prefix_cache: bool = True,
                  fast_forward: bool = False, grammar: Mapping[str, Any] | None = None,
-                 retriever: Retriever | None = None, shots: int = 0) -> None:
+                 retriever: Retriever | None = None, shots: int = 0, limits: Limits | None = None) -> None:
         self.arena = arena
+        self.limits = limits or default_limits()
         self.retriever = retriever
         self.shots = max(0, int(shots)) if retriever is not None else 0
         self.loaded = loaded
@@ -44,6 +50,12 @@ class LLMPlanner:
         tok = loaded.tokenizer
         self.decoder = Decoder(loaded.model, tok, stop_ids=stop_ids(tok), max_new_tokens=int(max_new_tokens),
                                prefix_cache=prefix_cache, fast_forward=fast_forward)
+        options = dict(grammar or {})
+        # the grammar's bounds on free text, applied without GCD too (after parsing): a `say` is what a command
+        # can ask, not a speech a transcript dictates
+        self.text_bounds = {"text": int(options.get("text_max_chars", 80)),
+                            "object_info": int(options.get("info_max_chars", 40)),
+                            "person_info": int(options.get("info_max_chars", 40))}
         self.grammar = None
         if gcd:
             from voiceplan.llm.grammar import grammar_for
@@ -68,14 +80,24 @@ class LLMPlanner:
         return self.plan_batch([(hypotheses, semantic_map)])[0]
 
     def plan_batch(self, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]) -> list[PlanResult]:
-        """Plans in input order; batches are formed longest prompt first so rows of a batch pad little."""
-        notes, prompts = [], []
-        for hypotheses, semantic_map in items:
-            hyps = [hypotheses] if isinstance(hypotheses, str) else list(hypotheses or [])
-            notes.append(bound_hypotheses(hyps, self.prompt_cfg).note)
-            prompts.append(self.prompt_ids(hyps, semantic_map))
-        order = sorted(range(len(prompts)), key=lambda i: -len(prompts[i]))
-        results: list[PlanResult | None] = [None] * len(prompts)
+        """Plans in input order; batches are formed longest prompt first so rows of a batch pad little. A
+        request the input check refuses, or whose prompt is too long, gets its refusal and is not decoded."""
+        results: list[PlanResult | None] = [None] * len(items)
+        notes: dict[int, str | None] = {}
+        prompts: dict[int, list[int]] = {}
+        for i, (hypotheses, semantic_map) in enumerate(items):
+            hyps = [hypotheses] if isinstance(hypotheses, str) else hypotheses
+            why = refusal(hyps, semantic_map, self.limits)
+            if why is not None:
+                results[i] = PlanResult(reason=why)
+                continue
+            ids = self.prompt_ids(list(hyps), semantic_map)
+            if len(ids) > self.limits.max_prompt_tokens:
+                results[i] = PlanResult(reason=f"the prompt has {len(ids)} tokens, over the limit of "
+                                               f"{self.limits.max_prompt_tokens} (max_prompt_tokens in conf/limits)")
+                continue
+            notes[i], prompts[i] = bound_hypotheses(list(hyps), self.prompt_cfg).note, ids
+        order = sorted(prompts, key=lambda i: -len(prompts[i]))
         for start in range(0, len(order), self.batch_size):
             chunk = order[start:start + self.batch_size]
             answers = self.decoder.generate([prompts[i] for i in chunk], self.grammar, self.shared_prefix)
@@ -91,11 +113,24 @@ class LLMPlanner:
             return PlanResult(reason=_with_note(f"unparseable: {why}", note), invalid=True)
         if plan.is_empty:
             return PlanResult(reason=_with_note(EMPTY_ANSWER, note))
-        return PlanResult(actions=list(plan.actions), reason=note)
+        over = self._over_text_bound(plan.actions)
+        if over is not None:
+            return PlanResult(reason=_with_note(f"unparseable: {over}", note), invalid=True)
+        return PlanResult(actions=list(plan.actions), note=note)
+
+    def _over_text_bound(self, actions: Sequence[Any]) -> str | None:
+        """Which free-text field is longer than the grammar allows (None: all within); GCD cannot write one."""
+        for n, action in enumerate(actions):
+            for key, limit in self.text_bounds.items():
+                value = getattr(action, key, None)
+                if isinstance(value, str) and len(value) > limit:
+                    return (f"actions.{n}.{key} has {len(value)} characters, over the grammar's bound of {limit} "
+                            "(decoding.grammar)")
+        return None
 
 
 def _with_note(reason: str, note: str | None) -> str:
-    return f"{reason} (input cut: {note})" if note else reason
+    return f"{reason} ({note})" if note else reason
 
 
 def stop_ids(tokenizer: Any) -> frozenset[int]:
@@ -156,14 +191,14 @@ def _conf_group(group: str, name: str) -> dict[str, Any]:
 
 
 def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter: str | Path | None = None,
-                adaptation: str | None = None, cfg: Any = None, **overrides: Any) -> LLMPlanner:
+                adaptation: str | None = None, cfg: Any = None, limits: Limits | None = None,
+                **overrides: Any) -> LLMPlanner:
     """An LLMPlanner as the pipeline would build it: the prepared default model (models/<model.name>), the
     trained adapter when the adaptation uses LoRA (train.out_dir), GCD when it uses GCD, retrieved examples
     from the training set (train.data) when it has a `fewshot` block. `model` (a prepared checkpoint folder)
-    and `adapter` override those; a missing one raises ModelUnavailable naming its stage."""
+    and `adapter` override those; a missing or unloadable one raises ModelUnavailable (one line naming its
+    stage). `limits`: the input bounds (default conf/limits)."""
     from omegaconf import OmegaConf
-
-    from voiceplan.llm.models import load_model
 
     cfg = cfg if cfg is not None else pipeline_config()
     adapt = _conf_group("adaptation", adaptation) if adaptation else OmegaConf.to_container(cfg.adaptation,
@@ -178,11 +213,12 @@ def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter
     use_threads(decoding.get("threads"))
     fewshot = adapt.get("fewshot")
     retriever = retriever_for(fewshot, OmegaConf.to_container(cfg.train, resolve=True)) if fewshot else None
-    loaded = load_model(model_cfg, adapter=adapter, dtype=str(decoding.get("dtype", "auto")))
+    loaded = load_or_explain(model_cfg, adapter, str(decoding.get("dtype", "auto")))
     return LLMPlanner(arena, loaded=loaded, gcd=bool(adapt.get("gcd")),
                       prompt_cfg=OmegaConf.to_container(cfg.prompt, resolve=True),
                       max_new_tokens=int(decoding.get("max_new_tokens", 192)),
                       batch_size=int(decoding.get("batch_size", 16)),
                       prefix_cache=bool(decoding.get("prefix_cache", True)),
                       fast_forward=bool(decoding.get("fast_forward", False)),
-                      grammar=decoding.get("grammar"), retriever=retriever, shots=fewshot_k(fewshot))
+                      grammar=decoding.get("grammar"), retriever=retriever, shots=fewshot_k(fewshot),
+                      limits=limits)

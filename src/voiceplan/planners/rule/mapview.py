@@ -1,18 +1,17 @@
 """What the planner reads off the robot's semantic map (the prompt's environment JSON, paper Fig. 2).
 
-Why a view: the map is untrusted input (a JSONL line may carry any `map`), so it is read once,
-defensively, into plain lists; a malformed map gives MapError with the reason instead of a traceback.
+Why a view: the map is untrusted input (a JSONL line may carry any `map`), so it is checked first by the
+check every planner shares (voiceplan.planners.request.check_map: a malformed map gives MapError, the same
+reason the LLM planner gives) and then read once into plain lists.
 """
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-
-class MapError(ValueError):
-    """The semantic map is not in the environment-JSON shape."""
+from voiceplan.planners.request import MapShapeError as MapError
+from voiceplan.planners.request import check_map
 
 
 @dataclass(frozen=True)
@@ -53,49 +52,28 @@ class MapView:
         return min(holding, key=lambda s: (s.distance, s.order)).name
 
 
-def _name(entry: Any, what: str) -> str:
-    if not isinstance(entry, Mapping) or not isinstance(entry.get("name"), str) or not entry["name"].strip():
-        raise MapError(f"semantic map: every {what} needs a 'name' string")
-    return entry["name"]
-
-
-def _distance(entry: Mapping[str, Any]) -> float:
-    value = entry.get("distance", 0.0)
-    if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise MapError(f"semantic map: distance of {entry['name']!r} is not a number")
-    number = float(value) if isinstance(value, float) or abs(value) < 10**300 else math.inf
-    if not math.isfinite(number):  # NaN compares false with everything: the "nearest" would be arbitrary
-        raise MapError(f"semantic map: distance of {entry['name']!r} is not a finite number")
-    return number
-
-
 def read_map(semantic_map: Mapping[str, Any] | None) -> MapView:
-    """The view of a semantic map (None: an empty view)."""
+    """The view of a semantic map (None: an empty view); MapError when it is not of the documented shape."""
     view = MapView()
+    check_map(semantic_map)
     if semantic_map is None:
         return view
-    if not isinstance(semantic_map, Mapping) or not isinstance(semantic_map.get("rooms", []), list):
-        raise MapError("semantic map: expected an object with a 'rooms' list")
     order = 0
-    for room in semantic_map.get("rooms", []):
-        room_name = _name(room, "room")
+    for room in semantic_map.get("rooms") or []:
+        room_name = room["name"]
         view.rooms.append(room_name)
         names = view.room_locations.setdefault(room_name, [])
-        surfaces = room.get("contains_surfaces", []) or []
-        others = room.get("contains_locations", []) or []
-        if not isinstance(surfaces, list) or not isinstance(others, list):
-            raise MapError(f"semantic map: room {room_name!r} has malformed surfaces/locations")
-        for surface in surfaces:
-            name = _name(surface, "surface")
-            objects = surface.get("contains_objects", []) or []
-            if not isinstance(objects, list) or not all(isinstance(o, str) for o in objects):
-                raise MapError(f"semantic map: 'contains_objects' of {name!r} must be a list of names")
-            view.surfaces.append(Surface(name, room_name, _distance(surface), tuple(objects), order))
-            view.distances[name] = _distance(surface)
+        for surface in room.get("contains_surfaces") or []:
+            name, distance = surface["name"], float(surface["distance"])
+            objects = tuple(surface.get("contains_objects") or [])
+            view.surfaces.append(Surface(name, room_name, distance, objects, order))
+            view.distances[name] = distance
             names.append(name)
             order += 1
-        for location in others:
-            name = _name(location, "location")
-            view.distances[name] = _distance(location)
-            names.append(name)
+        for location in room.get("contains_locations") or []:
+            view.distances[location["name"]] = float(location["distance"])
+            names.append(location["name"])
     return view
+
+
+__all__ = ["MapError", "MapView", "Surface", "read_map"]

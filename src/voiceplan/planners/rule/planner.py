@@ -7,7 +7,9 @@ from typing import Any
 
 from voiceplan.arenas.model import Arena
 from voiceplan.language.vocabulary import vocabulary
+from voiceplan.limits import Limits, default_limits
 from voiceplan.planners.base import PlanResult, plan_each
+from voiceplan.planners.request import refusal
 from voiceplan.planners.rule.lexicon import Lexicon, build_lexicon
 from voiceplan.planners.rule.mapview import MapError, MapView, read_map
 from voiceplan.planners.rule.parser import Frame, Parser, Unparsed, default_grammar, grammar_spec
@@ -20,18 +22,21 @@ class RulePlanner:
     reading that can be planned gives the plan. Otherwise the plan is empty and `reason` says why.
 
     `arena` gives the words of the competition environment; None (ALFRED) uses only the map's names.
-    Options: `max_readings` (readings of one hypothesis tried before giving up, default 64).
+    Options: `max_readings` (readings of one hypothesis tried before giving up, default 64), `limits` (the
+    input bounds, voiceplan.planners.request; default conf/limits).
     """
 
     name = "rule"
 
-    def __init__(self, arena: Arena | None = None, max_readings: int = 64, **options: Any) -> None:
+    def __init__(self, arena: Arena | None = None, max_readings: int = 64, limits: Limits | None = None,
+                 **options: Any) -> None:
         if options:
             raise ValueError(f"unknown option(s) for the rule planner: {', '.join(sorted(options))}")
         if max_readings < 1:
             raise ValueError("max_readings must be at least 1")
         self.arena = arena
         self.max_readings = max_readings
+        self.limits = limits or default_limits()
         self.grammar = default_grammar()
         check_clause_kinds(list(self.grammar.clauses))
         self._lexicons: OrderedDict[tuple[Any, ...], Lexicon] = OrderedDict()
@@ -41,18 +46,16 @@ class RulePlanner:
         """The plan of the first hypothesis that parses fully and can be planned."""
         if isinstance(hypotheses, str):
             hypotheses = [hypotheses]
-        if not hypotheses:
-            return PlanResult(reason="no hypotheses to plan for")
+        why = refusal(hypotheses, semantic_map, self.limits)  # the check every planner shares
+        if why is not None:
+            return PlanResult(reason=why)
         try:
             view = read_map(semantic_map)
-        except MapError as exc:
+        except MapError as exc:  # not reached after refusal(); kept so read_map's contract stays local
             return PlanResult(reason=str(exc))
         parser, knowledge = self._parser(view), self._knowledge(view)
         reasons: list[str] = []
         for hypothesis in hypotheses:
-            if not isinstance(hypothesis, str):
-                reasons.append("a hypothesis is not text")
-                continue
             _, actions, reason = self._first_plan(parser, knowledge, hypothesis)
             if actions:
                 return PlanResult(actions=actions)
