@@ -1010,6 +1010,8 @@ train:
   work_dir: checkpoints/smollm2-135m-lora
   out_dir: models/smollm2-135m-lora
   save_total_limit: 2
+  fewshot: null
+  share_prefix: true
 eval:
   splits:
   - gpsr_train
@@ -1075,6 +1077,11 @@ limits:
   max_hypotheses: 16
   max_words: 500
   max_reason_chars: 1000
+  max_rooms: 64
+  max_names_per_room: 512
+  max_name_chars: 100
+  max_input_chars: 12000
+  max_prompt_tokens: 4096
 seed: 0
 paths:
   data: data

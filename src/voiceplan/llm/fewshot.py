@@ -33,7 +33,8 @@ class Shot(NamedTuple):
     plan: Plan
 
 
-def _key(command: str) -> str:
+def command_key(command: str) -> str:
+    """What makes two commands the same one (spacing and case aside)."""
     return _SPACE.sub(" ", command).strip().casefold()
 
 
@@ -52,7 +53,7 @@ class Retriever:
         seen: set[str] = set()
         self.shots: list[Shot] = []
         for shot in shots:           # one shot per command (the first in pool order): never the same one twice
-            key = _key(shot.command)
+            key = command_key(shot.command)
             if key and key not in seen:
                 seen.add(key)
                 self.shots.append(shot)

@@ -25,11 +25,20 @@ log = logging.getLogger("voiceplan")
 TRAINING_FILE = "training.json"
 
 
+# settings that change only where or how fast a run goes, never the weights or the dev metric it stops on:
+# a checkpoint resumes across them (another machine's thread count, a larger dev-decoding batch)
+SPEED_ONLY_TRAIN = ("work_dir", "out_dir", "budget_minutes", "threads", "save_total_limit")
+SPEED_ONLY_DECODING = ("threads", "batch_size", "prefix_cache", "fast_forward")
+UNREAD_PROMPT = ("max_hypothesis_chars",)   # replaced by limits.max_chars, which refuses instead of cutting
+
+
 def training_settings(cfg: DictConfig, data_digest: str) -> dict[str, Any]:
     """Everything that shapes the run (a checkpoint made under other settings is not resumed)."""
-    train = {k: v for k, v in plain(cfg.train).items() if k not in ("work_dir", "out_dir", "budget_minutes")}
-    return {"train": train, "model": plain(cfg.model), "prompt": plain(cfg.prompt), "seed": int(cfg.seed),
-            "gcd": bool(cfg.adaptation.gcd), "decoding": plain(cfg.decoding), "data": data_digest}
+    train = {k: v for k, v in plain(cfg.train).items() if k not in SPEED_ONLY_TRAIN}
+    decoding = {k: v for k, v in plain(cfg.decoding).items() if k not in SPEED_ONLY_DECODING}
+    prompt = {k: v for k, v in plain(cfg.prompt).items() if k not in UNREAD_PROMPT}
+    return {"train": train, "model": plain(cfg.model), "prompt": prompt, "seed": int(cfg.seed),
+            "gcd": bool(cfg.adaptation.gcd), "decoding": decoding, "data": data_digest}
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
@@ -57,7 +66,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
     from voiceplan.llm.models import ModelUnavailable, load_model, pick_dtype
     from voiceplan.training.callback import DevEvaluator
     from voiceplan.training.checkpoints import file_digest, fingerprint, prepare_work_dir
-    from voiceplan.training.data import load_training_data, to_records
+    from voiceplan.training.data import load_training_data, retrieved_shots, to_records
     from voiceplan.training.sft import TrainSpec, drop_long, train_adapter
 
     spec = TrainSpec.from_cfg(plain(cfg.train))
@@ -75,7 +84,11 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
     except ModelUnavailable as exc:
         raise StageError(str(exc)) from None
     loaded = dataclasses.replace(loaded, dtype=pick_dtype(spec.dtype))
-    records, dropped = drop_long(to_records(data.train, loaded.tokenizer, plain(cfg.prompt)),
+    fewshot = plain(cfg.train.get("fewshot"))
+    # retrieval-tuned LoRA (lora_fewshot*): each prompt carries the k nearest other training commands, as the
+    # planner retrieves them at inference, so the model learns to adapt the nearest plans
+    shots = retrieved_shots(data.train, data.train, fewshot, plain(cfg.prompt)) if fewshot else None
+    records, dropped = drop_long(to_records(data.train, loaded.tokenizer, plain(cfg.prompt), shots=shots),
                                  loaded.tokenizer, spec.max_length)
     work_dir = prepare_work_dir(cfg.train.work_dir,
                                 fingerprint(training_settings(cfg, file_digest(cfg.train.data))))
@@ -106,7 +119,8 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
         "stopped": outcome.stopped, "evaluations": len(outcome.curve),
         "examples_seen": outcome.steps * spec.batch_size * spec.grad_accum, "train_examples": len(records),
         "dropped_too_long": dropped, "dev_examples": len(data.dev),
-        "compute_dtype": str(loaded.dtype).removeprefix("torch."), "data": data.summary,
+        "compute_dtype": str(loaded.dtype).removeprefix("torch."), "fewshot_k": int(fewshot["k"]) if fewshot else 0,
+        "data": data.summary,
     }
     return outcome, summary
 

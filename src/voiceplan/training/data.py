@@ -24,7 +24,7 @@ from voiceplan.datasets.dev_slice import CATASTROPHIC_SUFFIX, base_id, choose_de
 from voiceplan.datasets.example import Example
 
 __all__ = ["CATASTROPHIC_SUFFIX", "TrainingData", "base_id", "choose_dev_ids", "clean_copy", "hypotheses_for",
-           "load_training_data", "prefix_group", "split_training_data", "to_records"]
+           "load_training_data", "prefix_group", "retrieved_shots", "split_training_data", "to_records"]
 
 
 @dataclass
@@ -89,14 +89,36 @@ def prefix_group(example: Example) -> str:
     return "|".join(str(r.get("name", "")) for r in rooms if isinstance(r, dict))
 
 
-def to_records(examples: Sequence[Example], tokenizer: Any, prompt_cfg: Mapping[str, Any]) -> list[dict[str, str]]:
+def retrieved_shots(examples: Sequence[Example], pool: Sequence[Example], fewshot_cfg: Mapping[str, Any],
+                    prompt_cfg: Mapping[str, Any]) -> list[list[Any]]:
+    """For each example, the k pool commands nearest its first hypothesis (as the planner retrieves them at
+    inference, voiceplan.llm.fewshot), never its own command: the model learns to adapt the nearest plans
+    rather than write one from nothing (retrieval-tuned LoRA, the `lora_fewshot*` adaptations)."""
+    from voiceplan.llm.fewshot import Retriever, command_key, fewshot_k, shots_from_examples
+    from voiceplan.llm.prompt import bound_hypotheses
+
+    k = fewshot_k(fewshot_cfg)
+    retriever = Retriever(shots_from_examples(pool), **{n: v for n, v in fewshot_cfg.items() if n != "k"})
+    out = []
+    for e in examples:
+        hyps = bound_hypotheses(hypotheses_for(e), prompt_cfg).hypotheses
+        own = command_key(e.command)
+        near = retriever.nearest(hyps[0] if hyps else "", k + 1)
+        out.append([s for s in near if command_key(s.command) != own][:k])
+    return out
+
+
+def to_records(examples: Sequence[Example], tokenizer: Any, prompt_cfg: Mapping[str, Any],
+               shots: Sequence[Sequence[Any]] | None = None) -> list[dict[str, str]]:
     """trl's prompt/completion records: the chat-templated prompt (what inference renders, to the token) and
     the plan JSON with the template's end of turn; the loss is taken on the completion only. `group` is the
-    prompt-prefix group (prefix_group)."""
+    prompt-prefix group (prefix_group); `shots`, one list per example, go into the prompts (retrieved_shots)."""
     from voiceplan.llm.prompt import render_completion, render_prompt
 
-    return [{"prompt": render_prompt(tokenizer, hypotheses_for(e), e.map, prompt_cfg),
-             "completion": render_completion(e.plan, tokenizer), "group": prefix_group(e)} for e in examples]
+    return [{"prompt": render_prompt(tokenizer, hypotheses_for(e), e.map, prompt_cfg,
+                                     shots=shots[i] if shots is not None else None),
+             "completion": render_completion(e.plan, tokenizer), "group": prefix_group(e)}
+            for i, e in enumerate(examples)]
 
 
 def load_training_data(path: str | Path, *, dev_per_split: int, seed: int, clean_copies: bool = False,
