@@ -17,9 +17,13 @@ from voiceplan.io import write_json
 
 
 def machine() -> dict[str, Any]:
+    """Where a benchmark ran, with the number format `dtype: auto` chooses there and why (CPU model, the bf16
+    flags seen, the measured one-thread GEMM ratio): the numbers mean nothing without it."""
+    from voiceplan.llm.numerics import choose_dtype
+
     return {"date": datetime.now(timezone.utc).strftime("%Y-%m-%d"), "platform": platform.platform(),
             "python": platform.python_version(), "cpus": os.cpu_count(),
-            "load_average": [round(x, 2) for x in os.getloadavg()]}
+            "load_average": [round(x, 2) for x in os.getloadavg()], "dtype_auto": choose_dtype("auto").record()}
 
 
 def _dataset_examples(data_dir: Path) -> list:
@@ -65,6 +69,12 @@ def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None) -> dic
     return bench_planner(data_dir, n=n, cfg=cfg)
 
 
+def bench_train() -> dict[str, Any]:
+    from voiceplan.training.bench import bench_training
+
+    return bench_training()
+
+
 def bench_grammar_backends() -> dict[str, Any]:
     from voiceplan.planners.llm_bench import bench_grammar
 
@@ -77,6 +87,7 @@ BENCHMARKS: dict[str, Callable[..., dict[str, Any]]] = {
     "asr": lambda args: bench_speech(),
     "planner": lambda args: bench_llm_planner(Path(args.data), args.plans, args.adapter),
     "grammar": lambda args: bench_grammar_backends(),
+    "train": lambda args: bench_train(),
 }
 
 

@@ -1,7 +1,11 @@
 """Planner speed (`make bench` -> reports/bench/planner.json, grammar.json), all measured in one process on
-the same commands: the naive baseline (fp32, one command at a time, plain `model.generate`) against the
-batched planner (bf16 where the CPU has it, shared prefix cached) without and with GCD, and the latency of
-one command on the robot's path (batch 1, GCD). `grammar` compares the constrained-decoding backends.
+the same commands and adapter: the naive baseline (one command at a time, plain `model.generate`, fp32 and
+again in the planner's number format) against the batched planner (bf16 where the CPU has it, shared prefix
+cached) without GCD and with GCD at batch sizes 8/16/32/64, the same batch without the prefix cache, and the
+latency of every command on the robot's path (batch 1, GCD, with and without fast-forward). It also records
+how many output lines change on a rerun with a fresh planner (must be 0: decoding is deterministic) and
+between batch sizes (different shapes round differently in bf16), and how often batched and naive agree.
+`grammar` compares the constrained-decoding backends.
 """
 from __future__ import annotations
 
@@ -88,29 +92,36 @@ def _batched(planner: Any, items: list[tuple[list[str], Any]]) -> tuple[list[dic
         "peak_rss_mb": _rss_mb()}
 
 
-def _latency(planner: Any, items: list[tuple[list[str], Any]]) -> dict[str, Any]:
-    times = []
+def _latency(planner: Any, items: list[tuple[list[str], Any]]) -> tuple[list[dict], dict[str, Any]]:
+    """One command at a time through `planner.plan` (the robot's path), with the plans it made."""
+    times, records = [], []
     for hyps, smap in items:
         start = time.perf_counter()
-        planner.plan(hyps, smap)
+        records.append(planner.plan(hyps, smap).to_record(0))
         times.append(time.perf_counter() - start)
     times.sort()
-    return {"commands": len(items), "p50_s": round(statistics.median(times), 3),
-            "p90_s": round(times[min(len(times) - 1, int(round(0.9 * (len(times) - 1))))], 3)}
+    return records, {"commands": len(items), "p50_s": round(statistics.median(times), 3),
+                     "p90_s": round(times[min(len(times) - 1, int(round(0.9 * (len(times) - 1))))], 3)}
 
 
 def _agreement(a: list[dict], b: list[dict]) -> float:
     return round(sum(x["actions"] == y["actions"] for x, y in zip(a, b)) / max(1, len(a)), 4)
 
 
-def bench_planner(data_dir: Path, n: int = 64, latency_n: int = 16, split: str = "gpsr2024_unseen",
-                  cfg: Any = None) -> dict[str, Any]:
+def _changed(a: list[dict], b: list[dict]) -> int:
+    """Commands whose whole output line (actions, reason, note) differs."""
+    return sum(x != y for x, y in zip(a, b))
+
+
+def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", cfg: Any = None,
+                  sizes: tuple[int, ...] = (8, 16, 32, 64)) -> dict[str, Any]:
     """See the module doc. The model and adapter are the pipeline's (adapter only where trained)."""
     from omegaconf import OmegaConf
 
     from voiceplan.arenas.model import load_arena
-    from voiceplan.llm.models import ModelUnavailable, load_model, pick_dtype
-    from voiceplan.planners.llm import LLMPlanner, pipeline_config
+    from voiceplan.llm.models import ModelUnavailable, load_model
+    from voiceplan.llm.numerics import choose_dtype
+    from voiceplan.planners.llm import LLMPlanner, pipeline_config, use_threads
 
     examples = _commands(data_dir, n, split)
     if not examples:
@@ -120,45 +131,76 @@ def bench_planner(data_dir: Path, n: int = 64, latency_n: int = 16, split: str =
     adapter = OmegaConf.select(cfg, "train.out_dir")
     adapter = adapter if adapter and (Path(adapter) / "adapter_config.json").is_file() else None
     decoding = OmegaConf.to_container(cfg.decoding, resolve=True)
-    from voiceplan.planners.llm import use_threads
-
     use_threads(decoding.get("threads"))
     prompt_cfg = OmegaConf.to_container(cfg.prompt, resolve=True)
     arena = load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
     items = [(e.hypotheses or [e.command], e.map) for e in examples]
     common = dict(prompt_cfg=prompt_cfg, max_new_tokens=int(decoding["max_new_tokens"]), grammar=decoding["grammar"])
+    choice = choose_dtype(str(decoding["dtype"]))
+    compute = str(choice.dtype).removeprefix("torch.")
     try:
         fp32 = load_model(model_cfg, adapter=adapter, dtype="fp32")
     except ModelUnavailable as exc:
         return {"skipped": str(exc)}
     result: dict[str, Any] = {"model": model_cfg["name"], "adapter": adapter or "none (untrained base model)",
-                              "split": split, "threads": torch.get_num_threads(),
-                              "compute_dtype": str(pick_dtype(str(decoding["dtype"]))).removeprefix("torch.")}
+                              "split": split, "threads": torch.get_num_threads(), "compute_dtype": compute,
+                              "dtype_choice": choice.record()}
     _say("naive fp32, one at a time")
     naive_planner = LLMPlanner(arena, loaded=fp32, gcd=False, batch_size=1, prefix_cache=False, **common)
     naive_records, result["naive_fp32_one_at_a_time"] = _naive(fp32, naive_planner, items)
     del fp32, naive_planner
-    loaded = load_model(model_cfg, adapter=adapter, dtype=str(decoding["dtype"]))
+    loaded = load_model(model_cfg, adapter=adapter, dtype=compute)
+    if compute != "float32":
+        # the same generate in the planner's number format: what batching alone changes (agreement below)
+        _say(f"naive {compute}, one at a time")
+        naive_same = LLMPlanner(arena, loaded=loaded, gcd=False, batch_size=1, prefix_cache=False, **common)
+        naive_same_records, result[f"naive_{compute}_one_at_a_time"] = _naive(loaded, naive_same, items)
+    else:
+        naive_same_records = naive_records
     size = int(decoding["batch_size"])
-    _say("batched, no GCD")
+    _say(f"batched {size}, no GCD")
     plain = LLMPlanner(arena, loaded=loaded, gcd=False, batch_size=size, **common)
     plain_records, result["batched"] = _batched(plain, items)
-    _say("batched, GCD")
-    gcd = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, **common)
-    gcd_records, result["batched_gcd"] = _batched(gcd, items)
-    _say("batched, GCD, no prefix cache")
+    by_size: dict[int, list[dict]] = {}
+    sweep: dict[str, Any] = {}
+    naive_s = result["naive_fp32_one_at_a_time"]["total_s"]
+    for b in sizes:
+        _say(f"batched {b}, GCD")
+        gcd = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=b, **common)
+        by_size[b], row = _batched(gcd, items)
+        sweep[str(b)] = {**row, "speedup_vs_naive_fp32": round(naive_s / row["total_s"], 2)}
+    result["batched_gcd_by_batch_size"] = sweep
+    result["batched_gcd"] = sweep.get(str(size)) or _batched(LLMPlanner(arena, loaded=loaded, gcd=True,
+                                                                        batch_size=size, **common), items)[1]
+    gcd_records = by_size.get(size) or by_size[sizes[0]]
+    _say(f"batched {size}, GCD, again (a fresh planner: is a rerun byte-identical?)")
+    again, _ = _batched(LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, **common), items)
+    _say(f"batched {size}, GCD, no prefix cache")
     no_prefix = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, prefix_cache=False, **common)
     _, result["batched_gcd_no_prefix_cache"] = _batched(no_prefix, items)
-    _say("batch 1 latency (GCD; then with fast-forward)")
-    one = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, **common)
-    result["deployed_batch1_gcd_latency"] = _latency(one, items[:latency_n])
-    ff = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, fast_forward=True, **common)
-    result["deployed_batch1_gcd_fast_forward_latency"] = _latency(ff, items[:latency_n])
-    naive_s = result["naive_fp32_one_at_a_time"]["total_s"]
+    _say("batch 1 (GCD; then with fast-forward), every command")
+    one_records, result["deployed_batch1_gcd_latency"] = _latency(
+        LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, **common), items)
+    ff_records, result["deployed_batch1_gcd_fast_forward_latency"] = _latency(
+        LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, fast_forward=True, **common), items)
+    best = max(sweep.values(), key=lambda r: r["plans_per_s"])
     result["speedup"] = round(naive_s / result["batched_gcd"]["total_s"], 2)
+    result["speedup_best_batch_size"] = {"batch_size": best["batch_size"],
+                                         "vs_naive_fp32": round(naive_s / best["total_s"], 2)}
+    if compute != "float32":
+        same_s = result[f"naive_{compute}_one_at_a_time"]["total_s"]
+        result["speedup_best_batch_size"][f"vs_naive_{compute}"] = round(same_s / best["total_s"], 2)
     result["speedup_without_gcd"] = round(naive_s / result["batched"]["total_s"], 2)
-    result["agreement_with_naive"] = {"batched": _agreement(naive_records, plain_records),
-                                      "batched_gcd": _agreement(naive_records, gcd_records)}
+    result["agreement_with_naive"] = {"batched_vs_naive_fp32": _agreement(naive_records, plain_records),
+                                      f"batched_vs_naive_{compute}": _agreement(naive_same_records, plain_records),
+                                      "batched_gcd_vs_naive_fp32": _agreement(naive_records, gcd_records)}
+    result["determinism"] = {
+        "rerun_changed_lines": _changed(gcd_records, again),
+        "changed_vs_batch_16": {f"batch_{b}": _changed(by_size[16], recs)
+                                for b, recs in (("1", one_records), ("1_fast_forward", ff_records),
+                                                *((str(k), v) for k, v in by_size.items() if k != 16))}
+        if 16 in by_size else {},
+        "commands": len(items)}
     result["parseable_share"] = {name: round(sum(not r.get("reason", "").startswith("unparseable") for r in recs)
                                              / len(recs), 4)
                                  for name, recs in (("naive", naive_records), ("batched", plain_records),
@@ -178,7 +220,9 @@ def bench_grammar(backends: tuple[str, ...] = ("llguidance", "outlines_core"), s
     from voiceplan.llm.grammar import Grammar, outlines_processor, plan_schema
     from voiceplan.llm.models import ModelUnavailable, load_model
 
-    cfg = cfg if cfg is not None else __import__("voiceplan.planners.llm", fromlist=["x"]).pipeline_config()
+    from voiceplan.planners.llm import pipeline_config
+
+    cfg = cfg if cfg is not None else pipeline_config()
     try:
         loaded = load_model(OmegaConf.to_container(cfg.model, resolve=True), dtype="fp32")
     except ModelUnavailable as exc:
