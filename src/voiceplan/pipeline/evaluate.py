@@ -69,6 +69,17 @@ def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig, planner_n
     return llm_planner(point_cfg, arena_key(cfg, split), loaded)
 
 
+def _numerics(cfg: DictConfig, planner_name: str) -> dict[str, Any]:
+    """The number format an LLM point decoded in and why (CPU model, bf16 flags, measured ratio): points
+    decoded in bf16 and in fp32 can differ by a command, so every point says which it was."""
+    if planner_name == "rule":
+        return {}
+    from voiceplan.llm.numerics import choose_dtype
+
+    choice = choose_dtype(str(cfg.decoding.dtype))
+    return {"compute_dtype": str(choice.dtype).removeprefix("torch."), "dtype_choice": choice.record()}
+
+
 def run(cfg: DictConfig) -> dict[str, Any]:
     planner_name, split = str(cfg.eval.planner), str(cfg.eval.split)
     spoken = bool(cfg.eval.get("spoken", False))
@@ -94,7 +105,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         records, metrics = evaluate_planner(planner, examples, desc=f"{planner_name} {name}")
         overall = metrics["overall"]
         result = {**point, **{k: overall[k] for k in REPORTED if k in overall},
-                  "by_task_type": metrics.get("by_task_type", {})}
+                  "by_task_type": metrics.get("by_task_type", {}), **_numerics(cfg, planner_name)}
         metrics_file = Path(cfg.eval.out_dir) / f"{name}.json"
         plans_file = Path(cfg.eval.plans_dir) / f"{name}.jsonl"
         write_json(metrics_file, result)

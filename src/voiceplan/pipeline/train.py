@@ -64,6 +64,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
     import torch
 
     from voiceplan.llm.models import ModelUnavailable, load_model, pick_dtype
+    from voiceplan.llm.numerics import choose_dtype
     from voiceplan.training.callback import DevEvaluator
     from voiceplan.training.checkpoints import file_digest, fingerprint, prepare_work_dir
     from voiceplan.training.data import load_training_data, retrieved_shots, to_records
@@ -119,7 +120,8 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
         "stopped": outcome.stopped, "evaluations": len(outcome.curve),
         "examples_seen": outcome.steps * spec.batch_size * spec.grad_accum, "train_examples": len(records),
         "dropped_too_long": dropped, "dev_examples": len(data.dev),
-        "compute_dtype": str(loaded.dtype).removeprefix("torch."), "fewshot_k": int(fewshot["k"]) if fewshot else 0,
+        "compute_dtype": str(loaded.dtype).removeprefix("torch."),
+        "dtype_choice": choose_dtype(spec.dtype).record(), "fewshot_k": int(fewshot["k"]) if fewshot else 0,
         "data": data.summary,
     }
     return outcome, summary

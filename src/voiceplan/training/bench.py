@@ -2,8 +2,8 @@
 
 Every variant trains the pipeline's model (`conf/model`, SmolLM2-135M by default) with the pipeline's LoRA
 recipe on the same real training records (the first examples of the stage's own seeded order), in one process
-on one machine, for a few optimizer steps of the same number of examples; the first step is a warm-up and is
-not timed. It starts from the plain trl path (SFTTrainer's own loss, fp32: what trl runs on a CPU), then the
+on one machine, for a few optimizer steps of the same number of examples; the first two steps are a warm-up
+and are not timed. It starts from the plain trl path (SFTTrainer's own loss, fp32: what trl runs on a CPU), then the
 project's previous path (voiceplan.training.loss, fp32, batch 2 x 4 accumulation), then adds one lever at a
 time: bf16 autocast, the shared prefix (voiceplan.training.batching), one micro-batch of 8 instead of 2 x 4,
 one thread. Model FLOPs are counted on the tokens each variant actually computes (the shared prefix once,
@@ -124,7 +124,7 @@ class _StepClock:
 
 
 def _run_variant(settings: Mapping[str, Any], model_cfg: Mapping[str, Any], records: list[dict[str, str]],
-                 spec: Any, steps: int, work_dir: str, seed: int) -> dict[str, Any]:
+                 spec: Any, steps: int, work_dir: str, seed: int, warmup: int) -> dict[str, Any]:
     from datasets import Dataset
     from trl import SFTTrainer
 
@@ -157,9 +157,10 @@ def _run_variant(settings: Mapping[str, Any], model_cfg: Mapping[str, Any], reco
     trainer = cls(**kwargs)
     trainer.args.save_strategy = "no"
     result = trainer.train()
-    per_step = clock.seconds[1:] or clock.seconds
+    skip = warmup if len(clock.seconds) > warmup else 0
+    per_step = clock.seconds[skip:]
     micro = spec.batch_size * spec.grad_accum
-    timed_batches = cls.batches[spec.grad_accum:] if len(clock.seconds) > 1 else cls.batches
+    timed_batches = cls.batches[skip * spec.grad_accum:]
     seconds = sum(per_step)
     computed = sum(b["prefix"] + b["rows"] * (b["width"] - b["prefix"]) for b in timed_batches)
     flops = sum(step_flops(b, shape) for b in timed_batches)
@@ -172,7 +173,8 @@ def _run_variant(settings: Mapping[str, Any], model_cfg: Mapping[str, Any], reco
             "tokens_per_s": round(real / seconds, 1), "computed_tokens_per_s": round(computed / seconds, 1),
             "padding_share": round(1 - real / padded, 4) if padded else 0.0,
             "model_gflops_per_s": round(flops / seconds / 1e9, 1), "_flops": flops, "_seconds": seconds,
-            "first_loss": round(losses[0], 4) if losses else None, "steps": int(result.global_step)}
+            "first_loss": round(losses[0], 4) if losses else None, "steps": int(result.global_step),
+            "warmup_s_per_step": [round(x, 2) for x in clock.seconds[:skip]]}
 
 
 def fixed_batch_losses(model_cfg: Mapping[str, Any], records: list[dict[str, str]], spec: Any,
@@ -205,8 +207,10 @@ def fixed_batch_losses(model_cfg: Mapping[str, Any], records: list[dict[str, str
     return {k: round(v, 6) for k, v in out.items()}
 
 
-def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 3) -> dict[str, Any]:
-    """See the module doc: `steps` optimizer steps of 8 examples per variant (the first untimed)."""
+def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 5, warmup: int = 2) -> dict[str, Any]:
+    """See the module doc: `steps` optimizer steps of 8 examples per variant, the first `warmup` untimed: a
+    run's first two steps took 14.5 s where the steady state was 9.1-10.2 s (first allocations of each
+    activation size, oneDNN's kernels for new shapes), and a long run lives in the steady state."""
     from omegaconf import OmegaConf
 
     from voiceplan.llm.models import ModelUnavailable, check_available, pick_dtype
@@ -241,6 +245,7 @@ def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 3) -> dic
     records = max(groups.values(), key=len)[:n_examples]
     threads = torch.get_num_threads()
     result: dict[str, Any] = {"model": model_cfg["name"], "examples": len(records), "steps_per_variant": steps,
+                              "untimed_warmup_steps": warmup,
                               "dtype_auto": choose_dtype("auto").record(),
                               "auto_compute_dtype": str(pick_dtype("auto")).removeprefix("torch."),
                               "threads_default": threads, "lora_r": spec.lora_r}
@@ -253,7 +258,8 @@ def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 3) -> dic
     for name, change in VARIANTS:
         settings = {**settings, **change}
         _say(f"{name}: {settings}")
-        row = _run_variant(settings, model_cfg, records, spec, steps, f"/tmp/vp-train-bench-{name}", int(cfg.seed))
+        row = _run_variant(settings, model_cfg, records, spec, steps, f"/tmp/vp-train-bench-{name}", int(cfg.seed),
+                           warmup)
         rate = rates[f"{settings['dtype']}_{row['threads']}_threads"]
         row["share_of_gemm_rate"] = round(row.pop("_flops") / row.pop("_seconds") / 1e9 / rate, 3)
         variants[name] = row
