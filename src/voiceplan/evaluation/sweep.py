@@ -1,7 +1,8 @@
 """One planner over many evaluation points: build a planner per split once, plan, score, summarise.
 
-Every evaluation stage (the rule baseline, the LLM variants) calls `evaluate_points`; what differs
-between them is only the planner factory and the points.
+`evaluate_baseline` (the rule planner over many points in one process) calls `evaluate_points`; the LLM
+stages (`evaluate`, `plan_eval`, `evaluate_operator`) still plan and score through their own loops around
+`evaluate_planner` (issue 18 folds them into one evaluator).
 """
 from __future__ import annotations
 

@@ -5,8 +5,8 @@ Why our own loop rather than `model.generate`: every prompt of an arena starts w
 cache is computed once (batch 1), kept, and copied to each batch; each prompt's own part goes after it with
 its padding *between* the prefix and the suffix, masked out, and explicit position ids, so every row sees
 exactly the positions it would see alone. Decoding is greedy, stops a row at the end of its plan (the
-template's end-of-turn / eos) and the batch when every row has stopped. A grammar (an outlines logits
-processor) masks the logits before the argmax.
+template's end-of-turn / eos) and the batch when every row has stopped. A grammar (one llguidance matcher per
+row, voiceplan.llm.grammar) masks the logits before the argmax.
 """
 from __future__ import annotations
 

@@ -2,8 +2,10 @@
 
 The recipe is `conf/train` (the paper's: r = alpha = 16 on all linear projections, lr 2e-4, batch 2 x 4
 accumulation); the loss is on the completion (the plan) only; bf16 autocast where
-`voiceplan.llm.models.pick_dtype` finds it supported; 8-bit AdamW for a 4-bit model on CUDA as in the
-paper. One adapter serves both `lora` and `lora_gcd` (GCD is inference-only). The loss itself is
+`voiceplan.llm.numerics` finds bf16 units; 8-bit AdamW for a 4-bit model on CUDA as in the paper. The
+adapter is trained the same way for `lora` and `lora_gcd` (GCD is inference-only), but the dev evaluation
+that picks the kept checkpoint and stops the run decodes with the adaptation's GCD setting, so `gcd` is in the
+checkpoint fingerprint and the two may keep different checkpoints. The loss itself is
 voiceplan.training.loss (plan tokens only, under autocast: twice as fast a step on CPU as trl's own).
 """
 from __future__ import annotations
