@@ -31,17 +31,24 @@ def noisy_path(cfg: DictConfig, split: str, wer: float) -> Path:
     return Path(cfg.noise.out_dir) / split / f"wer_{wer:.1f}.jsonl"
 
 
+def arena_key(cfg: DictConfig, split: str) -> str:
+    """Which arena a split's commands live in (`seen`, `unseen`: keys of `arenas`), or `alfred` (each scene
+    its own world). The one map from split to arena: every stage and the dev evaluation ask it."""
+    if split in cfg.data.commands.splits:
+        return str(cfg.data.commands.splits[split].arena)
+    if split in cfg.data.operator.eval_splits:
+        return str(cfg.data.operator.eval_splits[split].arena)
+    if split == cfg.data.operator.train.split:
+        return str(cfg.data.operator.train.arena)
+    return "alfred"
+
+
 def split_arena(cfg: DictConfig, split: str):
     """The arena a generated split was made in (None for ALFRED: each scene is its own world)."""
     from voiceplan.arenas.model import load_arena
 
-    if split in cfg.data.commands.splits:
-        return load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
-    if split in cfg.data.operator.eval_splits:
-        return load_arena(cfg.arenas[cfg.data.operator.eval_splits[split].arena])
-    if split == cfg.data.operator.train.split:
-        return load_arena(cfg.arenas[cfg.data.operator.train.arena])
-    return None
+    key = arena_key(cfg, split)
+    return None if key == "alfred" else load_arena(cfg.arenas[key])
 
 
 def spoken_path(cfg: DictConfig, split: str) -> Path:

@@ -15,7 +15,6 @@ from omegaconf import DictConfig, OmegaConf
 from voiceplan.evaluation import EvalPoint, evaluate_planner
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.datasets.splits import load_examples, sample_examples, split_arena
-from voiceplan.paths import project_root
 from voiceplan.runner.stage import StageError
 from voiceplan.planners import Planner, get_planner
 from voiceplan.tracking import EVALUATION, tracked_run
@@ -34,39 +33,28 @@ def point_name(planner: str, adaptation: str, split: str, wer: float | None, spo
 def adaptation_config(cfg: DictConfig) -> DictConfig:
     """The adaptation named by `eval.adaptation`: the composed group when it matches, else its conf file
     (so a dvc.yaml matrix, which can only override values in params.yaml, can choose it by name)."""
+    from voiceplan.planners.llm import conf_group
+
     name = str(cfg.eval.adaptation)
     if "adaptation" in cfg and cfg.adaptation.name == name:
         return cfg.adaptation
-    path = project_root() / "conf" / "adaptation" / f"{name}.yaml"
-    if not path.exists():
-        raise StageError(f"unknown adaptation {name!r}: no {path.relative_to(project_root())}")
-    return OmegaConf.load(path)
+    try:
+        return OmegaConf.create(conf_group("adaptation", name))
+    except ValueError as exc:
+        raise StageError(str(exc)) from None
 
 
-def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig, planner_name: str | None = None) -> Planner:
-    """The rule parser has no adaptation; the LLM planner loads the model (and the adapter the `train`
-    stage made for a LoRA adaptation) and decodes with or without the grammar. `planner_name` defaults to
-    `eval.planner`."""
-    arena = split_arena(cfg, split)
+def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig, planner_name: str | None = None,
+                  loaded: Any = None) -> Planner:
+    """The rule parser has no adaptation; the LLM planner decodes with or without the grammar on `loaded`
+    (default: `load_trained`), built as every LLM stage builds it (pipeline.llm_planning). `planner_name`
+    defaults to `eval.planner`."""
     if (planner_name or cfg.eval.planner) == "rule":
-        return get_planner("rule", arena)
-    # the same model loading and planner construction as plan_eval (pipeline.llm_planning): the adapter the
-    # `train` stage wrote (train.out_dir), the configured decoding, this point's adaptation (GCD or not)
-    from voiceplan.llm.models import ModelUnavailable, load_model
-    from voiceplan.pipeline.llm_planning import arena_key, llm_planner, plain
-    from voiceplan.planners.llm import use_threads
-
-    use_threads(cfg.decoding.get("threads"))
+        return get_planner("rule", split_arena(cfg, split))
+    from voiceplan.pipeline.llm_planning import arena_key, llm_planner, load_trained
 
     point_cfg = OmegaConf.merge(cfg, {"adaptation": adaptation})
-    adapter = Path(cfg.train.out_dir) if adaptation.get("lora") else None
-    if adapter is not None and not (adapter / "adapter_config.json").exists():
-        raise StageError(f"no trained adapter in {adapter}: run `dvc repro train` first")
-    try:
-        loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(cfg.decoding.dtype))
-    except ModelUnavailable as exc:
-        raise StageError(str(exc)) from None
-    return llm_planner(point_cfg, arena_key(cfg, split), loaded)
+    return llm_planner(point_cfg, arena_key(cfg, split), loaded if loaded is not None else load_trained(cfg, adaptation))
 
 
 def _numerics(cfg: DictConfig, planner_name: str) -> dict[str, Any]:

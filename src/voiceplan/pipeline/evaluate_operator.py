@@ -16,6 +16,7 @@ from voiceplan.evaluation import REPORTED, evaluate_planner
 from voiceplan.io import write_json
 from voiceplan.datasets.splits import dataset_path, load_examples, sample_examples, split_arena
 from voiceplan.pipeline.evaluate import build_planner
+from voiceplan.pipeline.llm_planning import load_trained
 from voiceplan.planners import get_planner
 from voiceplan.reporting.tables import markdown_table, write_markdown
 from voiceplan.runner.stage import StageError
@@ -47,12 +48,13 @@ def _run(cfg: DictConfig) -> dict[str, Any]:
                      cfg) as run_log:
         for name in planners:
             results[name] = {}
+            loaded = load_trained(cfg, cfg.adaptation) if name != "rule" else None   # once, not per split
             for split in splits:
                 examples = load_examples(dataset_path(cfg, split))
                 if name == "rule":
                     planner = get_planner(name, split_arena(cfg, split))
                 else:   # the trained default (model + adaptation), built as every LLM stage builds it
-                    planner = build_planner(cfg, split, cfg.adaptation, planner_name=name)
+                    planner = build_planner(cfg, split, cfg.adaptation, planner_name=name, loaded=loaded)
                     examples = sample_examples(examples, cfg.eval.get("operator_llm_sample"), int(cfg.seed), split)
                 _, metrics = evaluate_planner(planner, _family_task_types(examples), desc=f"{name} {split}")
                 results[name][split] = {

@@ -15,7 +15,7 @@ from omegaconf import DictConfig
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.datasets.splits import dataset_path, load_examples, sample_examples
 from voiceplan.runner.stage import StageError
-from voiceplan.pipeline.llm_planning import arena_key, llm_planner, plain
+from voiceplan.pipeline.llm_planning import arena_key, llm_planner, load_trained, plain
 from voiceplan.tracking import tracked_run
 
 REPORTED = ("n", "sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_empty")
@@ -23,7 +23,6 @@ REPORTED = ("n", "sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_
 
 def run(cfg: DictConfig) -> dict[str, Any]:
     from voiceplan.evaluation import evaluate_planner
-    from voiceplan.llm.models import ModelUnavailable, load_model
 
     spec = cfg.eval.llm
     adapter = Path(cfg.train.out_dir) if cfg.adaptation.lora else None
@@ -34,13 +33,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
               "eval.splits": list(cfg.eval.splits), "adapter": str(adapter) if adapter else None}
     results: dict[str, Any] = {}
     with tracked_run("plan_eval", params, cfg) as run_log:
-        from voiceplan.planners.llm import use_threads
-
-        use_threads(cfg.decoding.get("threads"))
-        try:
-            loaded = load_model(plain(cfg.model), adapter=adapter, dtype=str(cfg.decoding.dtype))
-        except ModelUnavailable as exc:
-            raise StageError(str(exc)) from None
+        loaded = load_trained(cfg, cfg.adaptation)
         planners: dict[str, Any] = {}
         sizes = plain(spec.sample) or {}
         for split in cfg.eval.splits:

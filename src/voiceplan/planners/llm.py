@@ -12,7 +12,9 @@ Commands are planned in batches sorted by prompt length, the shared prompt start
 """
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Mapping, Sequence
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
@@ -178,7 +180,9 @@ def pipeline_config() -> Any:
         return compose("config")
 
 
-def _conf_group(group: str, name: str) -> dict[str, Any]:
+def conf_group(group: str, name: str) -> dict[str, Any]:
+    """One option of a conf/ group by name (`conf_group("adaptation", "lora_gcd")`), as plain data; the one
+    loader of a group option by name, for the CLI and for dvc.yaml matrix points that name one."""
     import yaml
 
     from voiceplan.paths import conf_dir
@@ -190,35 +194,81 @@ def _conf_group(group: str, name: str) -> dict[str, Any]:
     return yaml.safe_load(path.read_text(encoding="utf-8"))
 
 
+@dataclass(frozen=True)
+class LLMPlannerSpec:
+    """Everything an LLMPlanner is made of besides its arena and loaded model, read from the configuration in
+    one place: the registry (`voiceplan plan --planner llm`), every LLM stage (training's dev evaluation,
+    `plan_eval`, `evaluate`, `evaluate_operator`) and the benchmark all build their planners from it, so they
+    cannot drift apart (a mismatch of this kind was the bug fixed in aa38a49). Vary it with
+    `dataclasses.replace` (the benchmark's naive and batch-size variants)."""
+
+    gcd: bool
+    prompt_cfg: Mapping[str, Any]
+    max_new_tokens: int = 192
+    batch_size: int = 16
+    prefix_cache: bool = True
+    fast_forward: bool = False
+    grammar: Mapping[str, Any] | None = None
+    fewshot: Mapping[str, Any] | None = None   # the adaptation's retrieval block (None: no retrieved examples)
+    train_cfg: Mapping[str, Any] | None = None  # where retrieval's pool is: train.data without the dev slice
+    limits: Limits | None = None
+
+    @classmethod
+    def from_cfg(cls, cfg: Any, adaptation: Mapping[str, Any] | None = None,
+                 **decoding_overrides: Any) -> "LLMPlannerSpec":
+        """The spec of the pipeline config `cfg` (params.yaml or composed conf/) for `adaptation` (default:
+        cfg.adaptation); `decoding_overrides` replace `decoding.*` values (batch_size, fast_forward, ...)."""
+        from omegaconf import OmegaConf
+
+        def plain(node: Any) -> Any:
+            return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else node
+
+        adapt = plain(adaptation if adaptation is not None else cfg.adaptation)
+        decoding = {**(plain(cfg.decoding) if "decoding" in cfg else {}), **decoding_overrides}
+        limits = None
+        if "limits" in cfg and cfg.limits is not None:
+            known = {f.name for f in dataclasses.fields(Limits)}
+            limits = Limits(**{k: int(v) for k, v in plain(cfg.limits).items() if k in known})
+        return cls(gcd=bool(adapt.get("gcd")), prompt_cfg=plain(cfg.prompt),
+                   max_new_tokens=int(decoding.get("max_new_tokens", 192)),
+                   batch_size=int(decoding.get("batch_size", 16)),
+                   prefix_cache=bool(decoding.get("prefix_cache", True)),
+                   fast_forward=bool(decoding.get("fast_forward", False)),
+                   grammar=decoding.get("grammar"), fewshot=adapt.get("fewshot") or None,
+                   train_cfg=plain(cfg.train) if "train" in cfg else None, limits=limits)
+
+    def build(self, arena: Arena | None, loaded: LoadedModel) -> LLMPlanner:
+        """The planner for `arena` (None: ALFRED, each example brings its map) on an already loaded model.
+        The retriever (for a `fewshot` block) is built once per process and training file."""
+        retriever = retriever_for(self.fewshot, self.train_cfg or {}) if self.fewshot else None
+        return LLMPlanner(arena, loaded=loaded, gcd=self.gcd, prompt_cfg=self.prompt_cfg,
+                          max_new_tokens=self.max_new_tokens, batch_size=self.batch_size,
+                          prefix_cache=self.prefix_cache, fast_forward=self.fast_forward, grammar=self.grammar,
+                          retriever=retriever, shots=fewshot_k(self.fewshot), limits=self.limits)
+
+
 def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter: str | Path | None = None,
                 adaptation: str | None = None, cfg: Any = None, limits: Limits | None = None,
                 **overrides: Any) -> LLMPlanner:
-    """An LLMPlanner as the pipeline would build it: the prepared default model (models/<model.name>), the
-    trained adapter when the adaptation uses LoRA (train.out_dir), GCD when it uses GCD, retrieved examples
-    from the training set (train.data) when it has a `fewshot` block. `model` (a prepared checkpoint folder)
-    and `adapter` override those; a missing or unloadable one raises ModelUnavailable (one line naming its
-    stage). `limits`: the input bounds (default conf/limits)."""
+    """The registry's factory: an LLMPlanner as the pipeline builds it (LLMPlannerSpec), on the prepared
+    default model (models/<model.name>), with the trained adapter when the adaptation uses LoRA
+    (train.out_dir). `model` (a prepared checkpoint folder) and `adapter` override those; a missing or
+    unloadable one raises ModelUnavailable (one line naming its stage). `limits`: the input bounds (default
+    conf/limits); `overrides`: decoding values."""
     from omegaconf import OmegaConf
 
     cfg = cfg if cfg is not None else pipeline_config()
-    adapt = _conf_group("adaptation", adaptation) if adaptation else OmegaConf.to_container(cfg.adaptation,
+    adapt = conf_group("adaptation", adaptation) if adaptation else OmegaConf.to_container(cfg.adaptation,
                                                                                            resolve=True)
     model_cfg = OmegaConf.to_container(cfg.model, resolve=True)
     if model is not None:
         model_cfg = {"name": Path(model).name, "source": str(model), "load_in_4bit": False}
     if adapter is None and adapt.get("lora"):
         adapter = OmegaConf.select(cfg, "train.out_dir") or f"models/{model_cfg['name']}-lora"
-    decoding = OmegaConf.to_container(cfg.decoding, resolve=True) if "decoding" in cfg else {}
-    decoding.update(overrides)
-    use_threads(decoding.get("threads"))
-    fewshot = adapt.get("fewshot")
-    retriever = retriever_for(fewshot, OmegaConf.to_container(cfg.train, resolve=True)) if fewshot else None
-    loaded = load_or_explain(model_cfg, adapter, str(decoding.get("dtype", "auto")))
-    return LLMPlanner(arena, loaded=loaded, gcd=bool(adapt.get("gcd")),
-                      prompt_cfg=OmegaConf.to_container(cfg.prompt, resolve=True),
-                      max_new_tokens=int(decoding.get("max_new_tokens", 192)),
-                      batch_size=int(decoding.get("batch_size", 16)),
-                      prefix_cache=bool(decoding.get("prefix_cache", True)),
-                      fast_forward=bool(decoding.get("fast_forward", False)),
-                      grammar=decoding.get("grammar"), retriever=retriever, shots=fewshot_k(fewshot),
-                      limits=limits)
+    spec = LLMPlannerSpec.from_cfg(cfg, adapt, **overrides)
+    if limits is not None:
+        spec = dataclasses.replace(spec, limits=limits)
+    use_threads(overrides.get("threads", OmegaConf.select(cfg, "decoding.threads")))
+    dtype = overrides.get("dtype", OmegaConf.select(cfg, "decoding.dtype")) or "auto"
+    loaded = load_or_explain(model_cfg, adapter, str(dtype))
+    return spec.build(arena, loaded)

@@ -9,6 +9,7 @@ between batch sizes (different shapes round differently in bf16), and how often 
 """
 from __future__ import annotations
 
+import dataclasses
 import resource
 import statistics
 import time
@@ -121,7 +122,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     from voiceplan.arenas.model import load_arena
     from voiceplan.llm.models import ModelUnavailable, load_model
     from voiceplan.llm.numerics import choose_dtype
-    from voiceplan.planners.llm import LLMPlanner, pipeline_config, use_threads
+    from voiceplan.planners.llm import LLMPlannerSpec, pipeline_config, use_threads
 
     examples = _commands(data_dir, n, split)
     if not examples:
@@ -132,10 +133,12 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     adapter = adapter if adapter and (Path(adapter) / "adapter_config.json").is_file() else None
     decoding = OmegaConf.to_container(cfg.decoding, resolve=True)
     use_threads(decoding.get("threads"))
-    prompt_cfg = OmegaConf.to_container(cfg.prompt, resolve=True)
     arena = load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
     items = [(e.hypotheses or [e.command], e.map) for e in examples]
-    common = dict(prompt_cfg=prompt_cfg, max_new_tokens=int(decoding["max_new_tokens"]), grammar=decoding["grammar"])
+    base = LLMPlannerSpec.from_cfg(cfg)   # the pipeline's planner; each path below changes only what it names
+
+    def planner(loaded: Any, **changes: Any) -> Any:
+        return dataclasses.replace(base, **{"fast_forward": False, **changes}).build(arena, loaded)
     choice = choose_dtype(str(decoding["dtype"]))
     compute = str(choice.dtype).removeprefix("torch.")
     try:
@@ -146,43 +149,42 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
                               "split": split, "threads": torch.get_num_threads(), "compute_dtype": compute,
                               "dtype_choice": choice.record()}
     _say("naive fp32, one at a time")
-    naive_planner = LLMPlanner(arena, loaded=fp32, gcd=False, batch_size=1, prefix_cache=False, **common)
+    naive_planner = planner(fp32, gcd=False, batch_size=1, prefix_cache=False)
     naive_records, result["naive_fp32_one_at_a_time"] = _naive(fp32, naive_planner, items)
     del fp32, naive_planner
     loaded = load_model(model_cfg, adapter=adapter, dtype=compute)
     if compute != "float32":
         # the same generate in the planner's number format: what batching alone changes (agreement below)
         _say(f"naive {compute}, one at a time")
-        naive_same = LLMPlanner(arena, loaded=loaded, gcd=False, batch_size=1, prefix_cache=False, **common)
+        naive_same = planner(loaded, gcd=False, batch_size=1, prefix_cache=False)
         naive_same_records, result[f"naive_{compute}_one_at_a_time"] = _naive(loaded, naive_same, items)
     else:
         naive_same_records = naive_records
     size = int(decoding["batch_size"])
     _say(f"batched {size}, no GCD")
-    plain = LLMPlanner(arena, loaded=loaded, gcd=False, batch_size=size, **common)
+    plain = planner(loaded, gcd=False, batch_size=size)
     plain_records, result["batched"] = _batched(plain, items)
     by_size: dict[int, list[dict]] = {}
     sweep: dict[str, Any] = {}
     naive_s = result["naive_fp32_one_at_a_time"]["total_s"]
     for b in sizes:
         _say(f"batched {b}, GCD")
-        gcd = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=b, **common)
+        gcd = planner(loaded, gcd=True, batch_size=b)
         by_size[b], row = _batched(gcd, items)
         sweep[str(b)] = {**row, "speedup_vs_naive_fp32": round(naive_s / row["total_s"], 2)}
     result["batched_gcd_by_batch_size"] = sweep
-    result["batched_gcd"] = sweep.get(str(size)) or _batched(LLMPlanner(arena, loaded=loaded, gcd=True,
-                                                                        batch_size=size, **common), items)[1]
+    result["batched_gcd"] = sweep.get(str(size)) or _batched(planner(loaded, gcd=True, batch_size=size), items)[1]
     gcd_records = by_size.get(size) or by_size[sizes[0]]
     _say(f"batched {size}, GCD, again (a fresh planner: is a rerun byte-identical?)")
-    again, _ = _batched(LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, **common), items)
+    again, _ = _batched(planner(loaded, gcd=True, batch_size=size), items)
     _say(f"batched {size}, GCD, no prefix cache")
-    no_prefix = LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=size, prefix_cache=False, **common)
+    no_prefix = planner(loaded, gcd=True, batch_size=size, prefix_cache=False)
     _, result["batched_gcd_no_prefix_cache"] = _batched(no_prefix, items)
     _say("batch 1 (GCD; then with fast-forward), every command")
     one_records, result["deployed_batch1_gcd_latency"] = _latency(
-        LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, **common), items)
+        planner(loaded, gcd=True, batch_size=1), items)
     ff_records, result["deployed_batch1_gcd_fast_forward_latency"] = _latency(
-        LLMPlanner(arena, loaded=loaded, gcd=True, batch_size=1, fast_forward=True, **common), items)
+        planner(loaded, gcd=True, batch_size=1, fast_forward=True), items)
     best = max(sweep.values(), key=lambda r: r["plans_per_s"])
     result["speedup"] = round(naive_s / result["batched_gcd"]["total_s"], 2)
     result["speedup_best_batch_size"] = {"batch_size": best["batch_size"],
