@@ -1010,6 +1010,7 @@ train:
   work_dir: checkpoints/smollm2-135m-lora
   out_dir: models/smollm2-135m-lora
   save_total_limit: 2
+  resume_root: resume
   fewshot: null
   share_prefix: true
 eval:

@@ -37,5 +37,6 @@ dev:
 work_dir: checkpoints/${model.name}-lora
 out_dir: models/${model.name}-lora
 save_total_limit: 2
+resume_root: resume            # committed packs of unfinished runs: <resume_root>/<work_dir's name> (training/resume_pack.py)
 fewshot: ${adaptation.fewshot}  # retrieved examples in each training prompt (the lora_fewshot* adaptations); null: none
 share_prefix: true             # micro-batches from one prompt-prefix group (one arena map), the prefix run once

@@ -27,7 +27,7 @@ TRAINING_FILE = "training.json"
 
 # settings that change only where or how fast a run goes, never the weights or the dev metric it stops on:
 # a checkpoint resumes across them (another machine's thread count, a larger dev-decoding batch)
-SPEED_ONLY_TRAIN = ("work_dir", "out_dir", "budget_minutes", "threads", "save_total_limit")
+SPEED_ONLY_TRAIN = ("work_dir", "out_dir", "budget_minutes", "threads", "save_total_limit", "resume_root")
 SPEED_ONLY_DECODING = ("threads", "batch_size", "prefix_cache", "fast_forward")
 UNREAD_PROMPT = ("max_hypothesis_chars",)   # replaced by limits.max_chars, which refuses instead of cutting
 
@@ -68,6 +68,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
     from voiceplan.training.callback import DevEvaluator
     from voiceplan.training.checkpoints import file_digest, fingerprint, prepare_work_dir
     from voiceplan.training.data import load_training_data, retrieved_shots, to_records
+    from voiceplan.training.resume_pack import unpack
     from voiceplan.training.sft import TrainSpec, drop_long, train_adapter
 
     spec = TrainSpec.from_cfg(plain(cfg.train))
@@ -77,10 +78,9 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
                                   limit=cfg.train.limit, exclude_splits=list(cfg.train.get("exclude_splits") or []))
     except FileNotFoundError as exc:
         raise StageError(str(exc)) from None
-    if spec.threads:
-        torch.set_num_threads(int(spec.threads))
     try:
-        # fp32 master weights (4-bit stays 4-bit); the compute dtype is an autocast, chosen at run time
+        # fp32 master weights (4-bit stays 4-bit); the compute dtype is an autocast, chosen here once from the
+        # CPU's flags (llm.numerics); train_adapter sets the thread count
         loaded = load_model(plain(cfg.model), dtype="float32")
     except ModelUnavailable as exc:
         raise StageError(str(exc)) from None
@@ -91,8 +91,10 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
     shots = retrieved_shots(data.train, data.train, fewshot, plain(cfg.prompt)) if fewshot else None
     records, dropped = drop_long(to_records(data.train, loaded.tokenizer, plain(cfg.prompt), shots=shots),
                                  loaded.tokenizer, spec.max_length)
-    work_dir = prepare_work_dir(cfg.train.work_dir,
-                                fingerprint(training_settings(cfg, file_digest(cfg.train.data))))
+    stamp = fingerprint(training_settings(cfg, file_digest(cfg.train.data)))
+    work_dir = prepare_work_dir(cfg.train.work_dir, stamp)
+    if cfg.train.get("resume_root"):   # a fresh clone continues the committed unfinished run (resume_pack)
+        unpack(Path(str(cfg.train.resume_root)) / work_dir.name, work_dir, stamp)
     device = "cuda" if torch.cuda.is_available() else "cpu"
     bf16 = loaded.dtype == torch.bfloat16
 
