@@ -158,3 +158,16 @@ def test_checkpoint_folder_is_replaced_atomically(tmp_path):
         (tmp / "b.txt").write_text("two")
     assert sorted(p.name for p in target.iterdir()) == ["b.txt"]
     assert sorted(p.name for p in target.parent.iterdir()) == ["m"]
+
+
+def test_stage_outputs_record_the_choice_without_the_timing() -> None:
+    """training.json and the evaluation metrics are DVC outputs that must be byte-identical on a rerun: they
+    keep the choice, its verdict, the CPU and its flags, but not the measured ratio (benchmark files do)."""
+    from voiceplan.llm.numerics import choose_cpu_dtype
+
+    runs = [choose_cpu_dtype(("avx512_bf16",), "EPYC", timer=lambda dt, s=slow: s if dt == torch.float32 else 1.0)
+            for slow in (3.9, 4.4)]
+    assert runs[0].record()["bf16_over_fp32"] != runs[1].record()["bf16_over_fp32"]
+    stable = [r.record(measured=False) for r in runs]
+    assert stable[0] == stable[1] and "bf16_over_fp32" not in stable[0] and stable[0]["dtype"] == "bfloat16"
+    assert "beat fp32" in stable[0]["reason"] and stable[0]["flags_seen"] == ["avx512_bf16"]

@@ -38,13 +38,19 @@ class DtypeChoice:
     flags_seen: tuple[str, ...] = ()
     bf16_over_fp32: float | None = None      # fp32 time / bf16 time, one thread, best of PROBE_REPS
     extra: dict[str, Any] = field(default_factory=dict)
+    verdict: str = ""                        # the reason without the measured numbers (empty: `reason` has none)
 
-    def record(self) -> dict[str, Any]:
-        """The JSON-ready form written into training.json, the planning records and the benchmark files."""
-        return {"dtype": str(self.dtype).removeprefix("torch."), "reason": self.reason, "cpu_model": self.cpu_model,
-                "flags_seen": list(self.flags_seen),
-                "bf16_over_fp32": None if self.bf16_over_fp32 is None else round(self.bf16_over_fp32, 2),
-                **self.extra}
+    def record(self, measured: bool = True) -> dict[str, Any]:
+        """The JSON-ready form. Benchmark files take it whole; stage outputs (training.json, evaluation
+        metrics) take it with `measured=False`, without the timing, so a rerun writes the same bytes."""
+        out = {"dtype": str(self.dtype).removeprefix("torch."), "reason": self.reason, "cpu_model": self.cpu_model,
+               "flags_seen": list(self.flags_seen),
+               "bf16_over_fp32": None if self.bf16_over_fp32 is None else round(self.bf16_over_fp32, 2),
+               **self.extra}
+        if not measured:
+            out.pop("bf16_over_fp32")
+            out["reason"] = self.verdict or self.reason
+        return out
 
 
 def cpu_model() -> str:
@@ -107,9 +113,11 @@ def choose_cpu_dtype(flags: tuple[str, ...], model_name: str = "", timer: Timer 
     ratio = timer(torch.float32) / max(timer(torch.bfloat16), 1e-12)
     if ratio <= 1.0:
         return DtypeChoice(torch.float32, f"bf16 units present but a bf16 GEMM ran {ratio:.2f}x fp32 on one "
-                           "thread", model_name, flags, ratio)
+                           "thread", model_name, flags, ratio,
+                           verdict="bf16 units present but a bf16 GEMM did not beat fp32 on one thread")
     return DtypeChoice(torch.bfloat16, f"bf16 units ({', '.join(flags)}): a bf16 GEMM ran {ratio:.2f}x fp32 on "
-                       "one thread", model_name, flags, ratio)
+                       "one thread", model_name, flags, ratio,
+                       verdict=f"bf16 units ({', '.join(flags)}): a bf16 GEMM beat fp32 on one thread")
 
 
 @lru_cache(maxsize=1)

@@ -65,7 +65,7 @@ def _numerics(cfg: DictConfig, planner_name: str) -> dict[str, Any]:
     from voiceplan.llm.numerics import choose_dtype
 
     choice = choose_dtype(str(cfg.decoding.dtype))
-    return {"compute_dtype": str(choice.dtype).removeprefix("torch."), "dtype_choice": choice.record()}
+    return {"compute_dtype": str(choice.dtype).removeprefix("torch."), "dtype_choice": choice.record(measured=False)}
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

@@ -123,7 +123,7 @@ def _train(cfg: DictConfig, out_dir: Path) -> tuple[Any, dict[str, Any]]:
         "examples_seen": outcome.steps * spec.batch_size * spec.grad_accum, "train_examples": len(records),
         "dropped_too_long": dropped, "dev_examples": len(data.dev),
         "compute_dtype": str(loaded.dtype).removeprefix("torch."),
-        "dtype_choice": choose_dtype(spec.dtype).record(), "fewshot_k": int(fewshot["k"]) if fewshot else 0,
+        "dtype_choice": choose_dtype(spec.dtype).record(measured=False), "fewshot_k": int(fewshot["k"]) if fewshot else 0,
         "data": data.summary,
     }
     return outcome, summary
