@@ -55,7 +55,8 @@ def bench_speech() -> dict[str, Any]:
     return bench_asr(20)
 
 
-def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None) -> dict[str, Any]:
+def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None,
+                      adaptation: str | None = None) -> dict[str, Any]:
     """The planner benchmark on the pipeline's configuration; `adapter` replaces its trained adapter (e.g. a
     `cpu_full` run's), since plan lengths, and so the times, depend on how well the model has learnt."""
     from voiceplan.planners.llm import pipeline_config
@@ -66,6 +67,12 @@ def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None) -> dic
         if not (Path(adapter) / "adapter_config.json").is_file():
             raise SystemExit(f"error: no trained adapter in {adapter} (stage train writes one)")
         cfg.train.out_dir = str(adapter)
+    if adaptation is not None:   # e.g. lora_fewshot_gcd for an adapter trained on prompts with retrieved plans
+        from omegaconf import OmegaConf
+
+        from voiceplan.planners.llm import conf_group
+
+        cfg.adaptation = OmegaConf.create(conf_group("adaptation", adaptation))
     return bench_planner(data_dir, n=n, cfg=cfg)
 
 
@@ -85,7 +92,7 @@ BENCHMARKS: dict[str, Callable[..., dict[str, Any]]] = {
     "simulator": lambda args: bench_simulator_on_datasets(Path(args.data)),
     "noise": lambda args: bench_noise_levels(),
     "asr": lambda args: bench_speech(),
-    "planner": lambda args: bench_llm_planner(Path(args.data), args.plans, args.adapter),
+    "planner": lambda args: bench_llm_planner(Path(args.data), args.plans, args.adapter, args.adaptation),
     "grammar": lambda args: bench_grammar_backends(),
     "train": lambda args: bench_train(),
 }
@@ -97,6 +104,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--data", default="data", help="datasets to benchmark the simulator on")
     parser.add_argument("--out", default="reports/bench", help="where the JSON results go")
     parser.add_argument("--plans", type=int, default=64, help="commands the planner benchmark plans")
+    parser.add_argument("--adaptation", default=None,
+                        help="the planner benchmark's adaptation (default: the pipeline's), e.g. lora_fewshot_gcd")
     parser.add_argument("--adapter", default=None,
                         help="the planner benchmark's LoRA adapter (default: the pipeline's, train.out_dir)")
     args = parser.parse_args(argv)

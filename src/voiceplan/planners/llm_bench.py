@@ -121,6 +121,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
 
     from voiceplan.arenas.model import load_arena
     from voiceplan.llm.models import ModelUnavailable, load_model
+    from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.numerics import choose_dtype
     from voiceplan.planners.llm import LLMPlannerSpec, pipeline_config, use_threads
 
@@ -146,6 +147,8 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     except ModelUnavailable as exc:
         return {"skipped": str(exc)}
     result: dict[str, Any] = {"model": model_cfg["name"], "adapter": adapter or "none (untrained base model)",
+                              "adaptation": str(OmegaConf.select(cfg, "adaptation.name")),
+                              "retrieved_examples": fewshot_k(base.fewshot) if base.fewshot else 0,
                               "split": split, "threads": torch.get_num_threads(), "compute_dtype": compute,
                               "dtype_choice": choice.record()}
     _say("naive fp32, one at a time")
@@ -207,6 +210,10 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
                                              / len(recs), 4)
                                  for name, recs in (("naive", naive_records), ("batched", plain_records),
                                                     ("batched_gcd", gcd_records))}
+    # what was planned: a benchmark of empty answers times prefill alone
+    result["plans"] = {name: {"empty_share": round(sum(not r["actions"] for r in recs) / len(recs), 4),
+                              "mean_actions": round(sum(len(r["actions"]) for r in recs) / len(recs), 2)}
+                       for name, recs in (("naive", naive_records), ("batched_gcd", gcd_records))}
     result["peak_rss_mb"] = _rss_mb()
     return result
 
