@@ -83,14 +83,16 @@ def cpu_bf16_flags() -> tuple[str, ...]:
     return tuple(name for name, probe in probes.items() if bool(getattr(torch.cpu, probe, lambda: False)()))
 
 
-def gemm_seconds(dtype: torch.dtype, shape: tuple[int, int, int] = PROBE_SHAPE, reps: int = PROBE_REPS) -> float:
-    """Best-of-`reps` time of one (m x k) @ (k x n) GEMM on ONE thread: a single thread does not wait on a
-    barrier for a core another process holds, so the minimum is the same on a quiet and a loaded machine."""
+def gemm_seconds(dtype: torch.dtype, shape: tuple[int, int, int] = PROBE_SHAPE, reps: int = PROBE_REPS,
+                 threads: int = 1) -> float:
+    """Best-of-`reps` time of one (m x k) @ (k x n) GEMM on `threads` threads. The dtype probe uses ONE: a
+    single thread does not wait on a barrier for a core another process holds, so the minimum is the same on
+    a quiet and a loaded machine (the training bench also times two, on a quiet one)."""
     m, k, n = shape
     a = torch.randn(m, k).to(dtype)
     b = torch.randn(k, n).to(dtype)
-    threads = torch.get_num_threads()
-    torch.set_num_threads(1)
+    before = torch.get_num_threads()
+    torch.set_num_threads(threads)
     try:
         a @ b                               # warm-up: oneDNN picks its kernel on the first call
         best = float("inf")
@@ -99,7 +101,7 @@ def gemm_seconds(dtype: torch.dtype, shape: tuple[int, int, int] = PROBE_SHAPE, 
             a @ b
             best = min(best, time.perf_counter() - start)
     finally:
-        torch.set_num_threads(threads)
+        torch.set_num_threads(before)
     return best
 
 

@@ -41,20 +41,10 @@ def _say(what: str) -> None:
 
 def gemm_gflops(dtype: torch.dtype, threads: int, shape: tuple[int, int, int] = GEMM_SHAPE, reps: int = 20) -> float:
     """Best-of-`reps` GEMM throughput at one of the model's shapes with `threads` threads (GFLOP/s)."""
+    from voiceplan.llm.numerics import gemm_seconds
+
     m, k, n = shape
-    a, b = torch.randn(m, k).to(dtype), torch.randn(k, n).to(dtype)
-    before = torch.get_num_threads()
-    torch.set_num_threads(threads)
-    try:
-        a @ b
-        best = float("inf")
-        for _ in range(reps):
-            start = time.perf_counter()
-            a @ b
-            best = min(best, time.perf_counter() - start)
-    finally:
-        torch.set_num_threads(before)
-    return 2 * m * k * n / best / 1e9
+    return 2 * m * k * n / gemm_seconds(dtype, shape, reps, threads=threads) / 1e9
 
 
 def model_shape(model: Any) -> dict[str, int]:
