@@ -10,7 +10,7 @@
 # the whole stage (dvc/stage/cache.py: _can_hash), and the directory outputs (data/commands, data/alfred,
 # data/noisy, data/spoken) would keep stale files from an earlier config (e.g. a split since removed);
 # the git-tracked reports are small and rewritten by the same run. The expensive stages (spoken,
-# evaluate_baseline) gain most from the run cache. Temp files a kill leaves are ignored (.dvcignore) and
+# the evaluation points) gain most from the run cache. Temp files a kill leaves are ignored (.dvcignore) and
 # removed when the next stage starts (voiceplan/runner/stage.py); MLflow runs it left RUNNING are marked
 # KILLED then (voiceplan/tracking).
 #
@@ -198,56 +198,6 @@ stages:
       - reports/datasets/operator.json:
           cache: false
 
-  evaluate_operator:
-    cmd: python stages/evaluate_operator.py --from-params
-    deps:
-      - stages/evaluate_operator.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/evaluate_operator.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/evaluation
-      - src/voiceplan/reporting
-      - src/voiceplan/planners/__init__.py
-      - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/language
-      - src/voiceplan/sim
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas
-      - src/voiceplan/plans
-      - src/voiceplan/world
-      - src/voiceplan/alfred
-      - src/voiceplan/llm
-      - src/voiceplan/planners/llm.py
-      - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
-      - data/operator
-      - models/${model.name}
-      - ${train.out_dir}
-      - src/voiceplan/limits.py
-      - src/voiceplan/planners/request.py
-    params:
-      - eval.operator_splits
-      - eval.operator_planners
-      - eval.operator_llm_sample
-      - seed
-      - model
-      - adaptation
-      - prompt
-      - decoding
-      - train.out_dir
-      - limits
-    metrics:
-      - reports/metrics/operator.json:
-          cache: false
-    outs:
-      - reports/tables/operator.md:
-          cache: false
-
   inject_noise:
     cmd: python stages/inject_noise.py --from-params
     deps:
@@ -279,61 +229,6 @@ stages:
       - data/noisy
     metrics:
       - reports/metrics/noise.json:
-          cache: false
-
-  evaluate_baseline:
-    cmd: python stages/evaluate_baseline.py --from-params
-    deps:
-      - stages/evaluate_baseline.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/evaluate_baseline.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/evaluation
-      - src/voiceplan/reporting
-      - src/voiceplan/planners/__init__.py
-      - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/language
-      - src/voiceplan/sim
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas
-      - src/voiceplan/plans
-      - src/voiceplan/world
-      - src/voiceplan/alfred
-      - src/voiceplan/llm
-      - src/voiceplan/planners/llm.py
-      - data/commands
-      - data/alfred
-      - data/noisy
-      - data/spoken
-      - src/voiceplan/limits.py
-      - src/voiceplan/planners/request.py
-    params:
-      - eval.splits
-      - noise.wer_levels
-      - noise.eval_splits
-      - noise.spoken.splits
-      - eval.baseline
-      - limits
-    metrics:
-      - reports/metrics/baseline.json:
-          cache: false
-      - reports/metrics/baseline_spoken.json:
-          cache: false
-      - reports/metrics/baseline_wer.json:
-          cache: false
-    outs:
-      - reports/tables/baseline_by_task_type.json:
-          cache: false
-      - reports/tables/baseline.md:
-          cache: false
-      - reports/plots/baseline_wer.json:
-          cache: false
-      - reports/figures/baseline_wer.png:
           cache: false
 
   spoken:
@@ -375,9 +270,11 @@ stages:
       - reports/metrics/asr.json:
           cache: false
 
-  # One evaluation point per matrix item (`evaluate@<planner>-<adaptation>-<split>-<wer>`): `dvc repro`
-  # reruns only the points whose inputs changed. The LLM planner's adaptations join the matrix once its
-  # `train` stage exists.
+  # Every evaluation point is a run of stages/evaluate.py (voiceplan.pipeline.evaluate, the one code that plans
+  # and scores): one matrix item per point, so `dvc repro` reruns only the points whose inputs changed. A point's
+  # metrics file records which point it is (planner, adaptation, split, `wer`: a level, `clean` or `spoken`).
+  # The rule parser's points (no model deps): the WER sweep (`evaluate@<planner>-<adaptation>-<split>-<wer>`),
+  # the clean splits, the operator splits and the spoken sample.
   evaluate:
     matrix:
       planner: [rule]
@@ -389,34 +286,60 @@ stages:
       eval.split=${item.split} eval.wer=${item.wer}
     deps:
       - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/evaluation
-      - src/voiceplan/reporting
+      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/language
-      - src/voiceplan/sim
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas
-      - src/voiceplan/plans
-      - src/voiceplan/world
-      - src/voiceplan/alfred
-      - src/voiceplan/llm
       - src/voiceplan/planners/llm.py
-      - src/voiceplan/pipeline/llm_planning.py
-      - data/noisy/${item.split}/wer_${item.wer}.jsonl
-      - src/voiceplan/limits.py
       - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - data/noisy/${item.split}/wer_${item.wer}.jsonl
     params:
       - eval.out_dir
       - eval.plans_dir
+      - eval.family_task_types
       - limits
     outs:
       - data/plans/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
@@ -424,51 +347,218 @@ stages:
       - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.json:
           cache: false
 
-  # The paper's Fig. 3-5 and reports/results.md from the metrics files above (the paper's own numbers:
-  # src/voiceplan/reporting/paper_results.yaml), the LLM's rows from plan_eval's reports/metrics/llm.json.
-  report:
-    cmd: python stages/report.py --from-params
+  evaluate_clean:
+    matrix:
+      planner: [rule]
+      adaptation: [none]
+      split: ${eval.splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.wer=null
     deps:
-      - stages/report.py
+      - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/report.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/reporting
-      - reports/metrics/baseline.json
-      - reports/metrics/baseline_wer.json
-      - reports/metrics/baseline_spoken.json
-      - reports/metrics/asr.json
-      - reports/metrics/eval
-      - reports/metrics/llm.json
-      - reports/metrics/operator.json
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - data/commands
+      - data/alfred
     params:
-      - report
-      - model.name
-      - adaptation.name
-      - profile.name
-      - noise.eval_splits
       - eval.out_dir
+      - eval.plans_dir
+      - eval.family_task_types
+      - limits
     outs:
-      - reports/figures/fig3_generalization.png:
-          cache: false
-      - reports/figures/fig4_wer.png:
-          cache: false
-      - reports/figures/fig5_ablation.png:
-          cache: false
-      - reports/plots/fig3_generalization.json:
-          cache: false
-      - reports/plots/fig4_wer.json:
-          cache: false
-      - reports/plots/fig5_ablation.json:
-          cache: false
-      - reports/results.md:
-          cache: false
+      - data/plans/${item.planner}-${item.adaptation}/${item.split}-clean.jsonl
     metrics:
-      - reports/metrics/paper_comparison.json:
+      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-clean.json:
+          cache: false
+
+  evaluate_operator:
+    matrix:
+      planner: [rule]
+      adaptation: [none]
+      split: ${eval.operator_splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.wer=null
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - data/operator/${item.split}.jsonl
+    params:
+      - eval.out_dir
+      - eval.plans_dir
+      - eval.family_task_types
+      - limits
+    outs:
+      - data/plans/${item.planner}-${item.adaptation}/${item.split}-clean.jsonl
+    metrics:
+      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-clean.json:
+          cache: false
+
+  evaluate_spoken_rule:
+    matrix:
+      planner: [rule]
+      adaptation: [none]
+      split: ${noise.spoken.splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.spoken=true eval.wer=null
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - data/spoken/${item.split}.jsonl
+    params:
+      - eval.out_dir
+      - eval.plans_dir
+      - eval.family_task_types
+      - limits
+    outs:
+      - data/plans/${item.planner}-${item.adaptation}/${item.split}-spoken.jsonl
+    metrics:
+      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-spoken.json:
           cache: false
 
   prepare_model:
@@ -537,53 +627,11 @@ stages:
       - reports/metrics/train.json:
           cache: false
 
-  plan_eval:
-    cmd: python stages/plan_eval.py --from-params
-    deps:
-      - stages/plan_eval.py
-      - src/voiceplan/pipeline/plan_eval.py
-      - src/voiceplan/pipeline/llm_planning.py
-      - src/voiceplan/llm
-      - src/voiceplan/planners
-      - src/voiceplan/evaluation
-      - src/voiceplan/sim
-      - src/voiceplan/alfred
-      - src/voiceplan/arenas
-      - src/voiceplan/datasets
-      - src/voiceplan/io.py
-      - src/voiceplan/language
-      - src/voiceplan/paths.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/plans
-      - src/voiceplan/reporting
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/world
-      - data/commands
-      - data/alfred
-      - models/${model.name}
-      - ${train.out_dir}
-      - src/voiceplan/limits.py
-    params:
-      - seed
-      - model
-      - adaptation
-      - prompt
-      - decoding
-      - train.out_dir
-      - eval.splits
-      - eval.llm
-      - limits
-    outs:
-      - ${eval.llm.plans_dir}
-    metrics:
-      - reports/metrics/llm.json:
-          cache: false
-
-  # The LLM's points of the same `evaluate` script (Fig. 4 and Fig. 5): the untrained model's adaptations
-  # (none, GCD, retrieval few-shot with and without GCD) on the clean-equivalent WER 0 copies, and the trained
-  # adapter's (lora, lora_gcd) over every WER level. Two matrices, so a new adapter reruns only its points.
+  # The LLM's points (Fig. 3-5), the same script on the same files: the untrained model's adaptations (none, GCD,
+  # retrieval few-shot with and without GCD) on the clean-equivalent WER 0 copies; the trained adapter's (lora,
+  # lora_gcd) over every WER level; the trained default (`adaptation`, LoRA + GCD) on the clean and the operator
+  # splits; the spoken sample (espeak-ng -> Whisper, stage spoken) at the recogniser's measured WER (Fig. 4's
+  # star). Separate matrices, so a new adapter reruns only its points and no rule point depends on the model.
   evaluate_untrained:
     matrix:
       adaptation: ${eval.untrained_adaptations}
@@ -593,44 +641,71 @@ stages:
       eval.split=${item.split} eval.wer=0.0
     deps:
       - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/evaluation
-      - src/voiceplan/reporting
+      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/language
-      - src/voiceplan/sim
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas
-      - src/voiceplan/plans
-      - src/voiceplan/world
-      - src/voiceplan/alfred
-      - src/voiceplan/llm
       - src/voiceplan/planners/llm.py
-      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
       - conf/adaptation/${item.adaptation}.yaml
       - data/noisy/${item.split}/wer_0.0.jsonl
       - data/noisy/train.jsonl
       - models/${model.name}
-      - src/voiceplan/limits.py
-      - src/voiceplan/planners/request.py
     params:
       - seed
       - model
       - prompt
       - decoding
-      - train.data
-      - train.dev
-      - eval.llm_point_sample
       - eval.out_dir
       - eval.plans_dir
+      - eval.family_task_types
+      - train.data
+      - train.dev
+      - eval.llm_sample.wer
+      - eval.operator_splits
       - limits
     outs:
       - data/plans/llm-${item.adaptation}/${item.split}-wer_0.0.jsonl
@@ -648,43 +723,70 @@ stages:
       eval.split=${item.split} eval.wer=${item.wer}
     deps:
       - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/evaluation
-      - src/voiceplan/reporting
+      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/language
-      - src/voiceplan/sim
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas
-      - src/voiceplan/plans
-      - src/voiceplan/world
-      - src/voiceplan/alfred
-      - src/voiceplan/llm
       - src/voiceplan/planners/llm.py
-      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
       - conf/adaptation/${item.adaptation}.yaml
       - data/noisy/${item.split}/wer_${item.wer}.jsonl
       - models/${model.name}
       - ${train.out_dir}
-      - src/voiceplan/limits.py
-      - src/voiceplan/planners/request.py
     params:
       - seed
       - model
       - prompt
       - decoding
-      - train.out_dir
-      - eval.llm_point_sample
       - eval.out_dir
       - eval.plans_dir
+      - eval.family_task_types
+      - train.out_dir
+      - eval.llm_sample.wer
+      - eval.operator_splits
       - limits
     outs:
       - data/plans/llm-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
@@ -692,8 +794,167 @@ stages:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_${item.wer}.json:
           cache: false
 
-  # The trained model on the spoken sample (espeak-ng -> Whisper, stage spoken): Fig. 4's point at the
-  # recogniser's measured WER, beside the rule-based one (evaluate_baseline)
+  evaluate_trained_clean:
+    matrix:
+      split: ${eval.splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=llm eval.adaptation=${adaptation.name}
+      eval.split=${item.split} eval.wer=null
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - conf/adaptation/${adaptation.name}.yaml
+      - data/commands
+      - data/alfred
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - model
+      - prompt
+      - decoding
+      - eval.out_dir
+      - eval.plans_dir
+      - eval.family_task_types
+      - adaptation
+      - train.out_dir
+      - eval.llm_sample.clean
+      - eval.operator_splits
+      - limits
+    outs:
+      - data/plans/llm-${adaptation.name}/${item.split}-clean.jsonl
+    metrics:
+      - reports/metrics/eval/llm-${adaptation.name}/${item.split}-clean.json:
+          cache: false
+
+  evaluate_trained_operator:
+    matrix:
+      split: ${eval.operator_splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=llm eval.adaptation=${adaptation.name}
+      eval.split=${item.split} eval.wer=null
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - conf/adaptation/${adaptation.name}.yaml
+      - data/operator/${item.split}.jsonl
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - model
+      - prompt
+      - decoding
+      - eval.out_dir
+      - eval.plans_dir
+      - eval.family_task_types
+      - adaptation
+      - train.out_dir
+      - eval.llm_sample.operator
+      - eval.operator_splits
+      - limits
+    outs:
+      - data/plans/llm-${adaptation.name}/${item.split}-clean.jsonl
+    metrics:
+      - reports/metrics/eval/llm-${adaptation.name}/${item.split}-clean.json:
+          cache: false
+
   evaluate_spoken:
     matrix:
       adaptation: ${eval.spoken_adaptations}
@@ -703,45 +964,138 @@ stages:
       eval.split=${item.split} eval.spoken=true eval.wer=null
     deps:
       - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/evaluation
-      - src/voiceplan/reporting
+      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/language
-      - src/voiceplan/sim
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas
-      - src/voiceplan/plans
-      - src/voiceplan/world
-      - src/voiceplan/alfred
-      - src/voiceplan/llm
       - src/voiceplan/planners/llm.py
-      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule/__init__.py
+      - src/voiceplan/planners/rule/frame_to_plan.py
+      - src/voiceplan/planners/rule/grammar.py
+      - src/voiceplan/planners/rule/grammar.yaml
+      - src/voiceplan/planners/rule/lexicon.py
+      - src/voiceplan/planners/rule/mapview.py
+      - src/voiceplan/planners/rule/normalise.py
+      - src/voiceplan/planners/rule/parser.py
+      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/files.py
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
       - conf/adaptation/${item.adaptation}.yaml
       - data/spoken/${item.split}.jsonl
       - models/${model.name}
       - ${train.out_dir}
-      - src/voiceplan/limits.py
-      - src/voiceplan/planners/request.py
     params:
       - seed
       - model
       - prompt
       - decoding
-      - train.out_dir
       - eval.out_dir
       - eval.plans_dir
+      - eval.family_task_types
+      - train.out_dir
       - limits
     outs:
       - data/plans/llm-${item.adaptation}/${item.split}-spoken.jsonl
     metrics:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-spoken.json:
+          cache: false
+
+  # The paper's Fig. 3-5, reports/results.md, the baseline's tables and WER figure and the operator table, all
+  # from the evaluation points above (the paper's own numbers: src/voiceplan/reporting/paper_results.yaml).
+  report:
+    cmd: python stages/report.py --from-params
+    deps:
+      - stages/report.py
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/report.py
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/curves.py
+      - src/voiceplan/reporting/figures.py
+      - src/voiceplan/reporting/measured.py
+      - src/voiceplan/reporting/paper.py
+      - src/voiceplan/reporting/paper_figures.py
+      - src/voiceplan/reporting/paper_results.yaml
+      - src/voiceplan/reporting/planner_tables.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/reporting/results.py
+      - src/voiceplan/reporting/tables.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - reports/metrics/asr.json
+      - reports/metrics/eval
+    params:
+      - report
+      - model.name
+      - adaptation.name
+      - profile.name
+      - eval.splits
+      - eval.operator_splits
+      - noise.eval_splits
+      - noise.spoken.splits
+      - eval.out_dir
+    outs:
+      - reports/figures/fig3_generalization.png:
+          cache: false
+      - reports/figures/fig4_wer.png:
+          cache: false
+      - reports/figures/fig5_ablation.png:
+          cache: false
+      - reports/plots/fig3_generalization.json:
+          cache: false
+      - reports/plots/fig4_wer.json:
+          cache: false
+      - reports/plots/fig5_ablation.json:
+          cache: false
+      - reports/results.md:
+          cache: false
+      - reports/tables/baseline_by_task_type.json:
+          cache: false
+      - reports/tables/baseline.md:
+          cache: false
+      - reports/plots/baseline_wer.json:
+          cache: false
+      - reports/figures/baseline_wer.png:
+          cache: false
+      - reports/tables/operator.md:
+          cache: false
+    metrics:
+      - reports/metrics/paper_comparison.json:
           cache: false

@@ -1022,16 +1022,12 @@ eval:
   - alfred_train
   - alfred_valid_seen
   - alfred_valid_unseen
-  baseline:
-    planner: rule
-    title: Rule-based baseline
   operator_splits:
   - operator_gpsr2018
   - operator_robocup2024
-  operator_planners:
-  - rule
-  - llm
-  operator_llm_sample: 24
+  family_task_types:
+  - operator_gpsr2018
+  - operator_robocup2024
   planner: rule
   untrained_adaptations:
   - none
@@ -1047,11 +1043,9 @@ eval:
   split: gpsr2024_seen
   wer: 0.0
   spoken: false
-  llm_point_sample: 8
-  out_dir: reports/metrics/eval
-  plans_dir: data/plans
-  llm:
-    sample:
+  llm_sample:
+    wer: 8
+    clean:
       gpsr_train: 5
       egpsr_train: 5
       gpsr2024_seen: 15
@@ -1059,7 +1053,9 @@ eval:
       alfred_train: 5
       alfred_valid_seen: 10
       alfred_valid_unseen: 10
-    plans_dir: data/llm_plans
+    operator: 24
+  out_dir: reports/metrics/eval
+  plans_dir: data/plans
 report:
   generalization:
   - - gpsr2024_seen
@@ -1073,6 +1069,11 @@ report:
   - lora_gcd
   - fewshot
   - fewshot_gcd
+  baseline:
+    planner: rule
+    adaptation: none
+    stem: baseline
+    title: Rule-based baseline
 limits:
   max_chars: 10000
   max_hypotheses: 16

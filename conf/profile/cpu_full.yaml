@@ -10,7 +10,7 @@ defaults:
 profile:
   name: cpu_full
   sizes:
-    llm_eval:               # plan_eval: larger samples of the splits the quality targets name
+    llm_eval:               # evaluate_trained_clean: larger samples of the splits the quality targets name
       gpsr2024_seen: 40
       gpsr2024_unseen: 40
       alfred_valid_seen: 40

@@ -1,20 +1,18 @@
-"""voiceplan.evaluation: points know their files, a sweep builds one planner per split and scores every
-point, and the report files take the shape every evaluation stage shares."""
+"""voiceplan.evaluation: points know their files, names and LLM sample sizes; evaluate_planner scores one list
+of examples; the package itself imports nothing."""
 from __future__ import annotations
 
 from pathlib import Path
 
 import pytest
-import yaml
 from omegaconf import OmegaConf
 
 from voiceplan.datasets.example import Example
-from voiceplan.evaluation import (EvalPoint, PointResult, configured_points, evaluate_planner, evaluate_points,
-                                  write_reports)
-from voiceplan.io import read_json, write_jsonl
+from voiceplan.evaluation.points import EvalPoint
+from voiceplan.evaluation.run import evaluate_planner
+from voiceplan.io import write_jsonl
 from voiceplan.planners.base import PlanResult
 from voiceplan.plans.schema import Plan, actions
-from voiceplan.runner.params import compose_params
 from voiceplan.world import goals as g
 from voiceplan.world.state import Location, WorldObject, WorldState
 
@@ -84,78 +82,58 @@ def test_points_know_their_files(cfg, tmp_path: Path) -> None:
         EvalPoint("nowhere").path(cfg)
 
 
+def test_a_point_names_its_files_and_records_its_level() -> None:
+    assert EvalPoint("gen", 0.3).name("rule", "none") == "rule-none/gen-wer_0.3"
+    assert EvalPoint("gen").name("llm", "lora_gcd") == "llm-lora_gcd/gen-clean"
+    assert EvalPoint("gen", spoken=True).name("llm", "lora_gcd") == "llm-lora_gcd/gen-spoken"
+    assert [EvalPoint("gen", 0.3).level, EvalPoint("gen").level, EvalPoint("gen", spoken=True).level] == \
+        [0.3, "clean", "spoken"]
+
+
+def test_an_llm_point_samples_by_its_kind() -> None:
+    cfg = OmegaConf.create({"eval": {"operator_splits": ["op"],
+                                     "llm_sample": {"wer": 8, "clean": {"gen": 15}, "operator": 24}}})
+    assert EvalPoint("gen", 0.3).llm_sample(cfg) == 8
+    assert EvalPoint("gen").llm_sample(cfg) == 15
+    assert EvalPoint("other").llm_sample(cfg) is None          # a split the clean sizes do not name: all
+    assert EvalPoint("op").llm_sample(cfg) == 24
+    assert EvalPoint("gen", spoken=True).llm_sample(cfg) is None   # the spoken sample is a sample already
+    everything = OmegaConf.create({"eval": {"operator_splits": [], "llm_sample": {"wer": None, "clean": None,
+                                                                                  "operator": None}}})
+    assert EvalPoint("gen").llm_sample(everything) is None and EvalPoint("gen", 0.1).llm_sample(everything) is None
+
+
 @pytest.mark.parametrize("bad", [dict(wer=0.1, spoken=True), dict(wer=1.5), dict(wer=-0.1)])
 def test_impossible_points_are_refused(bad) -> None:
     with pytest.raises(ValueError):
         EvalPoint("gen", **bad)
 
 
-def test_configured_points_follow_the_config_in_report_order() -> None:
-    cfg = OmegaConf.create(yaml.safe_load(compose_params(overrides=["profile=smoke"])))
-    points = configured_points(cfg)
-    clean = [p.split for p in points if p.kind == "clean"]
-    wer = [(p.split, p.wer) for p in points if p.kind == "wer"]
-    spoken = [p.split for p in points if p.kind == "spoken"]
-    assert clean == list(cfg.splits.all) == list(cfg.eval.splits)
-    assert wer == [(s, float(w)) for s in cfg.splits.test for w in cfg.noise.wer_levels]
-    assert spoken == list(cfg.splits.test)
-    assert [p.kind for p in points] == sorted((p.kind for p in points), key=["clean", "wer", "spoken"].index)
-
-
-def test_sweep_builds_one_planner_per_split_and_scores_every_point(cfg) -> None:
-    built: list[str] = []
-    planners: dict[str, KnownCommands] = {}
-
-    def factory(split: str) -> KnownCommands:
-        built.append(split)
-        planners[split] = KnownCommands({"bring me a coke": BRING})
-        return planners[split]
-
-    points = [EvalPoint("gen"), EvalPoint("gen", 0.5), EvalPoint("gen", spoken=True)]
-    results = evaluate_points(factory, points, cfg, progress=False)
-    assert built == ["gen"]
-    assert [r.point for r in results] == points
-    clean, noisy, spoken = results
-    # clean: "a" is known, "b" is refused; noisy: the likeliest hypothesis of "a" is wrong, "b"'s is right
-    assert clean.summary["sr"] == 0.5 and clean.summary["empty"] == 0.5 and clean.summary["n"] == 2
-    assert noisy.summary["sr"] == 0.5
-    assert spoken.summary["sr"] == 1.0 and spoken.summary["n"] == 1
-    assert planners["gen"].heard[2] == ["bring me a cake", "bring me a coke"]  # hypotheses, likeliest first
-    assert clean.records[1] == {"id": "b", "actions": [], "reason": "unknown command"}
-    assert noisy.row == {"split": "gen", "wer": 0.5, **noisy.summary}
-    assert spoken.row["spoken"] is True and "wer" not in clean.row
-
-
-def test_evaluate_planner_keeps_its_signature(cfg, tmp_path: Path) -> None:
+def test_evaluate_planner_plans_the_hypotheses_and_scores(cfg, tmp_path: Path) -> None:
     from voiceplan.datasets.splits import load_examples
 
+    planner = KnownCommands({"bring me a coke": BRING})
+    records, metrics = evaluate_planner(planner, load_examples(tmp_path / "noisy" / "gen" / "wer_0.5.jsonl"),
+                                        progress=False)
+    # the likeliest hypothesis of "a" is wrong, "b"'s is right
+    assert [r["id"] for r in records] == ["a", "b"] and metrics["overall"]["sr"] == 0.5
+    assert planner.heard[0] == ["bring me a cake", "bring me a coke"]  # hypotheses, likeliest first
     records, metrics = evaluate_planner(KnownCommands({"bring me a coke": BRING}),
                                         load_examples(tmp_path / "commands" / "gen.jsonl"), progress=False)
-    assert [r["id"] for r in records] == ["a", "b"] and metrics["overall"]["sr"] == 0.5
+    assert records[1] == {"id": "b", "actions": [], "reason": "unknown command"}
+    assert metrics["overall"]["empty"] == 0.5 and metrics["by_task_type"]["bring_me"]["n"] == 2
 
 
-def test_reports_have_the_shared_shape(cfg, tmp_path: Path) -> None:
-    points = [EvalPoint("gen"), EvalPoint("gen", 0.0), EvalPoint("gen", 0.5), EvalPoint("gen", spoken=True)]
-    results = evaluate_points(lambda split: KnownCommands({"bring me a coke": BRING}), points, cfg, progress=False)
-    out = tmp_path / "reports"
-    report = write_reports(results, out, "known", "Known-commands planner")
-    assert read_json(out / "metrics" / "known.json") == {"gen": results[0].summary}
-    assert list(read_json(out / "metrics" / "known_wer.json")["gen"]) == ["0.0", "0.5"]
-    assert read_json(out / "metrics" / "known_spoken.json") == {"gen": results[3].summary}
-    assert read_json(out / "plots" / "known_wer.json") == [results[1].row, results[2].row]
-    assert read_json(out / "tables" / "known_by_task_type.json")["gen"]["bring_me"]["n"] == 2
-    table = (out / "tables" / "known.md").read_text(encoding="utf-8")
-    assert table.startswith("# Known-commands planner\n") and "## gen under simulated ASR errors" in table
-    assert "## gen by task type" in table
-    assert report.figure == out / "figures" / "known_wer.png" and report.figure.read_bytes()[:4] == b"\x89PNG"
-    assert "by_task_type" in report.clean["gen"] and "by_task_type" not in report.clean_summaries()["gen"]
+def test_the_package_imports_nothing(root: Path) -> None:
+    """Importing voiceplan.evaluation loads no submodule, no reporting and no plotting; the training callback's
+    `from voiceplan.evaluation import evaluate_planner` still resolves (on first use)."""
+    import subprocess
+    import sys
 
-
-def test_a_missing_dataset_names_the_point(cfg) -> None:
-    with pytest.raises(FileNotFoundError, match="gen WER 0.3: .*wer_0.3.jsonl is missing"):
-        evaluate_points(lambda split: KnownCommands({}), [EvalPoint("gen", 0.3)], cfg, progress=False)
-
-
-def test_point_result_summary_lists_only_reported_metrics() -> None:
-    result = PointResult(EvalPoint("gen"), {"overall": {"n": 3, "sr": 1.0, "n_catastrophic": 0}}, [])
-    assert result.summary == {"n": 3, "sr": 1.0}
+    probe = ("import sys, voiceplan.evaluation as e; "
+             "print(sorted(m for m in sys.modules if m.startswith(('voiceplan.', 'matplotlib', 'tqdm')) "
+             "and m != 'voiceplan.evaluation')); print(e.evaluate_planner.__module__)")
+    out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True,
+                         env={"PYTHONPATH": str(root / "src"), "PATH": "/usr/bin:/bin"})
+    loaded, module = out.stdout.splitlines()
+    assert loaded == "[]" and module == "voiceplan.evaluation.run"

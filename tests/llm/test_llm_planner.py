@@ -28,7 +28,7 @@ def test_unparseable_output_becomes_the_empty_plan_with_its_reason(free, arena_m
 
 
 def test_invalid_answers_are_counted_by_the_evaluation(free):
-    from voiceplan.evaluation import evaluate_planner
+    from voiceplan.evaluation.run import evaluate_planner
     from tests.sim.test_sim_metrics import example
 
     records, metrics = evaluate_planner(free, [example("a"), example("b")], progress=False)

@@ -87,11 +87,15 @@ def test_eval_splits_use_every_phenomenon(operator_data):
 def test_missing_inputs_are_a_clear_stage_error(tmp_path):
     import pytest
 
+    from omegaconf import OmegaConf
+
     from operator_smoke import smoke_cfg
-    from voiceplan.pipeline import evaluate_operator, make_operator
+    from voiceplan.pipeline import evaluate, make_operator
     from voiceplan.runner.stage import StageError
 
     cfg = smoke_cfg(tmp_path)
-    for stage in (make_operator, evaluate_operator):
-        with pytest.raises(StageError, match="No such file"):
-            stage.run(cfg)
+    with pytest.raises(StageError, match="No such file"):
+        make_operator.run(cfg)
+    point = OmegaConf.merge(cfg, {"eval": {"planner": "rule", "split": EVAL[0], "wer": None}})
+    with pytest.raises(StageError, match=f"no dataset .*{EVAL[0]}.jsonl .*make_operator"):
+        evaluate.run(point)

@@ -19,26 +19,36 @@ def _write(path: Path, data) -> None:
     path.write_text(json.dumps(data))
 
 
+def _point(metrics: Path, planner: str, adaptation: str, split: str, level, data: dict) -> None:
+    """A point file as stage `evaluate` writes it: its identity, then its metrics (the file name is not read)."""
+    name = level if isinstance(level, str) else f"wer_{level:.1f}"
+    _write(metrics / "eval" / f"{planner}-{adaptation}" / f"{split}-{name}.json",
+           {"model": "none" if planner == "rule" else "tiny", "planner": planner, "adaptation": adaptation,
+            "wer": level, "split": split, "sample_size": data["n"], **data})
+
+
 def _fixed_metrics(reports: Path, llm: bool) -> None:
     metrics = reports / "metrics"
-    _write(metrics / "baseline.json", {s: _m(1.0 if s.startswith("gpsr") else 0.0) for s in SPLITS})
-    _write(metrics / "baseline_wer.json", {s: {"0.0": _m(1.0), "0.3": _m(0.1)} for s in SPLITS[:2]})
-    _write(metrics / "baseline_spoken.json", {s: _m(0.6, n=10) for s in SPLITS[:2]})
+    for s in SPLITS:
+        _point(metrics, "rule", "none", s, "clean",
+               {**_m(1.0 if s.startswith("gpsr") else 0.0), "by_task_type": {"bring_me": _m(1.0, n=5)}})
+    for s in SPLITS[:2]:
+        _point(metrics, "rule", "none", s, "spoken", _m(0.6, n=10))
     _write(metrics / "asr.json", {s: {"wer_first": 0.09} for s in SPLITS[:2]})
     for split in SPLITS[:2]:
         for wer, sr in ((0.0, 1.0), (0.3, 0.12)):
-            _write(metrics / "eval" / "rule-none" / f"{split}-wer_{wer:.1f}.json", _m(sr))
+            _point(metrics, "rule", "none", split, wer, _m(sr))
     if llm:
-        _write(metrics / "llm.json", {"gpsr2024_seen": _m(0.75), "gpsr2024_unseen": _m(0.65),
-                                      "alfred_valid_seen": _m(0.5), "alfred_valid_unseen": _m(0.45)})
+        for split, sr in zip(SPLITS, (0.75, 0.65, 0.5, 0.45)):
+            _point(metrics, "llm", "lora_gcd", split, "clean", _m(sr))
         for split in SPLITS[:2]:
             for adaptation, sr in (("lora_gcd", 0.6), ("gcd", 0.05)):
                 for wer in (0.0, 0.3):
-                    _write(metrics / "eval" / f"llm-{adaptation}" / f"{split}-wer_{wer:.1f}.json",
-                           _m(sr - wer / 3, invalid=0.1))
-        _write(metrics / "eval" / "llm-lora_gcd" / "gpsr2024_seen-spoken.json", _m(0.4, n=10))
-        _write(metrics / "operator.json", {"rule": {"operator_gpsr2018": _m(0.114, n=317)},
-                                           "llm": {"operator_gpsr2018": _m(0.375, n=24)}})
+                    _point(metrics, "llm", adaptation, split, wer, _m(sr - wer / 3, invalid=0.1))
+        _point(metrics, "llm", "lora_gcd", "gpsr2024_seen", "spoken", _m(0.4, n=10))
+        _point(metrics, "rule", "none", "operator_gpsr2018", "clean",
+               {**_m(0.114, n=317), "by_task_type": {"egpsr/count_objects": _m(0.2, n=7)}})
+        _point(metrics, "llm", "lora_gcd", "operator_gpsr2018", "clean", _m(0.375, n=24))
 
 
 def _cfg(root: Path, reports: Path):
@@ -64,7 +74,8 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
     for name in FIGURES:
         assert (first / "figures" / name).read_bytes() == (second / "figures" / name).read_bytes(), name
     # a changed number changes the figure: the figures are drawn from the files
-    _write(second / "metrics" / "baseline.json", {s: _m(0.5) for s in SPLITS})
+    for s in SPLITS:
+        _point(second / "metrics", "rule", "none", s, "clean", _m(0.5))
     build(_cfg(root, second))
     assert (first / "figures" / FIGURES[0]).read_bytes() != (second / "figures" / FIGURES[0]).read_bytes()
 
@@ -74,6 +85,15 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
     saved = json.loads((first / "metrics" / "paper_comparison.json").read_text())
     assert saved["sr_rule_clean"] == {"paper": 1.0, "ours": 1.0, "n": 40}
     text = (first / "results.md").read_text()
+    baseline = (first / "tables" / "baseline.md").read_text()
+    assert baseline.startswith("# Rule-based baseline\n") and "## gpsr2024_seen under simulated ASR errors" in baseline
+    assert "| 0.3 | 20 | 0.120 |" in baseline and "| gpsr2024_seen | 10 | 0.600 |" in baseline   # WER, spoken
+    assert "## gpsr2024_seen by task type" in baseline and "alfred_valid_seen by task type" not in baseline
+    assert json.loads((first / "plots" / "baseline_wer.json").read_text())[1] == {
+        "split": "gpsr2024_seen", "wer": 0.3, **_m(0.12)}
+    assert json.loads((first / "tables" / "baseline_by_task_type.json").read_text())["gpsr2024_seen"] == \
+        {"bring_me": _m(1.0, n=5)}
+    assert (first / "figures" / "baseline_wer.png").read_bytes()[:4] == b"\x89PNG"
     assert "profile `smoke`" in text and "Measured" in text and "CPUs" in text
     if llm:
         assert ours["sr_robocup"].ours == pytest.approx(0.70)
@@ -89,10 +109,14 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
         assert {(r["planner"], r["split"], r["n"], r["sr"]) for r in spoken} >= {("llm", "gpsr2024_seen", 10, 0.4)}
         assert all(r["wer"] == 0.09 for r in spoken)       # drawn at the recogniser's measured WER
         assert "| llm gpsr2024_seen spoken (measured WER 0.090) | 10 | 0.400 |" in text
+        operator = (first / "tables" / "operator.md").read_text()
+        assert operator.startswith("# Planners on the held-out operator commands\n")
+        assert "| operator_gpsr2018 | 317 | 0.114 |" in operator and "| operator_gpsr2018 | 24 | 0.375 |" in operator
+        assert "## rule, operator_gpsr2018 by task type" in operator and "| egpsr/count_objects | 7 |" in operator
     else:
-        assert ours["sr_robocup"].ours is None and "llm.json" in ours["sr_robocup"].missing
+        assert ours["sr_robocup"].ours is None and "evaluate_trained_clean" in ours["sr_robocup"].missing
         assert "The LLM rows are not yet produced" in text
-        assert "operator splits" not in text          # no operator.json: no section
+        assert "operator splits" not in text          # no operator points: no section
         rows = json.loads((first / "plots" / "fig4_wer.json").read_text())
         assert {r["planner"] for r in rows} == {"rule"}
 
@@ -105,3 +129,20 @@ def test_paper_results_are_cited_and_never_ours():
     for name, claim in paper["claims"].items():
         assert claim["cite"].startswith(("Sec.", "Abstract", "Fig.")), name
         assert 0.0 <= claim["value"] <= 1.0 and claim["ours"]["source"] in ("llm", "rule", "eval"), name
+
+
+def test_a_point_is_known_by_its_fields_not_its_file_name(tmp_path):
+    from voiceplan.reporting.measured import Measured
+
+    metrics = tmp_path / "metrics"
+    _write(metrics / "eval" / "somewhere" / "else.json",
+           {"planner": "rule", "adaptation": "none", "split": "gpsr2024_seen", "wer": 0.30000001, **_m(0.2)})
+    _write(metrics / "eval" / "rule-none" / "gpsr2024_seen-spoken.json",
+           {"planner": "rule", "adaptation": "none", "split": "gpsr2024_seen", "wer": "spoken", **_m(0.6, n=10)})
+    measured = Measured.load(metrics)
+    assert measured.point("rule", "none", "gpsr2024_seen", 0.3)["sr"] == 0.2
+    assert measured.levels("rule", "none", "gpsr2024_seen") == [0.3]     # the spoken point is no WER level
+    assert measured.spoken("rule", "none", "gpsr2024_seen")["n"] == 10
+    _write(metrics / "eval" / "rule-none" / "gpsr2024_seen-wer_0.5.json", _m(0.1))
+    with pytest.raises(ValueError, match="gpsr2024_seen-wer_0.5.json: not an evaluation point file"):
+        Measured.load(metrics)

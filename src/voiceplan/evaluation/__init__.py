@@ -1,13 +1,18 @@
-"""Running a planner over datasets and scoring it in the simulator (shared by every evaluation stage).
+"""Scoring a planner on evaluation points; the `evaluate` stage (voiceplan.pipeline.evaluate) is its one caller
+that writes reports.
 
-`evaluate_planner(planner, examples)` scores one list of examples; `evaluate_points(factory, points, cfg)`
-sweeps a planner over evaluation points (clean, simulated WER, spoken); `write_reports` turns the results
-into the metrics, plot, table and figure files every evaluation stage writes.
+Import from the submodules: `voiceplan.evaluation.run.evaluate_planner` (plan and score one list of examples)
+and `voiceplan.evaluation.points` (`EvalPoint`: which copy of which split, its file, its sample size). This
+package imports nothing, so a caller of one of them loads neither the other nor the reporting figures.
 """
-from voiceplan.evaluation.points import EvalPoint, configured_points
-from voiceplan.evaluation.report import write_reports
-from voiceplan.evaluation.run import evaluate_planner
-from voiceplan.evaluation.sweep import REPORTED, PlannerFactory, PointResult, evaluate_points, summary
+from typing import Any
 
-__all__ = ["REPORTED", "EvalPoint", "PlannerFactory", "PointResult", "configured_points", "evaluate_planner",
-           "evaluate_points", "summary", "write_reports"]
+
+def __getattr__(name: str) -> Any:
+    """`from voiceplan.evaluation import evaluate_planner`, still used by the training callback, resolved on
+    first use (nothing is imported with the package); new callers import `voiceplan.evaluation.run`."""
+    if name == "evaluate_planner":
+        from voiceplan.evaluation.run import evaluate_planner
+
+        return evaluate_planner
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")

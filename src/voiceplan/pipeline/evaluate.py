@@ -1,9 +1,12 @@
-"""Stage `evaluate`: one evaluation point (planner, adaptation, WER level, split) planned and scored.
+"""Stage `evaluate`: one evaluation point (planner, adaptation, split, clean / WER level / spoken) planned and
+scored; the only stage that plans and scores.
 
-dvc.yaml runs it as a `matrix` over WER levels and splits (so `dvc repro` reruns only the points whose
-inputs changed); Hydra multirun and queued `dvc exp` grids sweep the same knobs. Each point writes one
-metrics file and one plan file, and is a run of the MLflow experiment `voiceplan/evaluation`, nested under
-its sweep's parent run (the Hydra multirun's, else one per git revision and DVC experiment).
+dvc.yaml runs it as matrices (the rule baseline's and the LLM's clean splits, operator splits, WER sweep and
+spoken sample; `dvc repro` reruns only the points whose inputs changed); Hydra multirun and queued `dvc exp`
+grids sweep the same knobs. Each point writes one metrics file, whose fields say which point it is (planner,
+adaptation, split, `wer`, sample size: readers never parse the file name), and one plan file, and is a run of
+the MLflow experiment `voiceplan/evaluation`, nested under its sweep's parent run (the Hydra multirun's, else
+one per git revision and DVC experiment).
 """
 from __future__ import annotations
 
@@ -12,22 +15,17 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from voiceplan.evaluation import EvalPoint, evaluate_planner
-from voiceplan.io import write_json, write_jsonl
+from voiceplan.datasets.example import Example
 from voiceplan.datasets.splits import load_examples, sample_examples, split_arena
+from voiceplan.evaluation.points import EvalPoint
+from voiceplan.evaluation.run import evaluate_planner
+from voiceplan.io import write_json, write_jsonl
+from voiceplan.planners.base import Planner
+from voiceplan.reporting.reported import REPORTED, summary
 from voiceplan.runner.stage import StageError
-from voiceplan.planners import Planner, get_planner
 from voiceplan.tracking import EVALUATION, tracked_run
 from voiceplan.tracking.mlflow_run import POINT_PARAMS, provenance
 from voiceplan.tracking.sweep import dvc_sweep_parent
-
-REPORTED = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
-
-
-def point_name(planner: str, adaptation: str, split: str, wer: float | None, spoken: bool = False) -> str:
-    """`<planner>-<adaptation>/<split>-wer_<level>` (or `-clean`, `-spoken`): the point's files and run name."""
-    level = "spoken" if spoken else "clean" if wer is None else f"wer_{float(wer):.1f}"
-    return f"{planner}-{adaptation}/{split}-{level}"
 
 
 def adaptation_config(cfg: DictConfig) -> DictConfig:
@@ -44,23 +42,25 @@ def adaptation_config(cfg: DictConfig) -> DictConfig:
         raise StageError(str(exc)) from None
 
 
-def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig, planner_name: str | None = None,
-                  loaded: Any = None) -> Planner:
-    """The rule parser has no adaptation; the LLM planner decodes with or without the grammar on `loaded`
-    (default: `load_trained`), built as every LLM stage builds it (pipeline.llm_planning). `planner_name`
-    defaults to `eval.planner`."""
-    if (planner_name or cfg.eval.planner) == "rule":
-        return get_planner("rule", split_arena(cfg, split))
+def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig) -> Planner:
+    """The rule parser has no adaptation; the LLM planner decodes with or without the grammar on the trained
+    model (`load_trained`), built as every LLM planner is (pipeline.llm_planning)."""
+    if cfg.eval.planner == "rule":
+        from voiceplan.planners.rule import RulePlanner
+
+        return RulePlanner(split_arena(cfg, split))
+    if cfg.eval.planner != "llm":
+        raise StageError(f"eval.planner={cfg.eval.planner}: the evaluate stage plans with rule or llm")
     from voiceplan.pipeline.llm_planning import arena_key, llm_planner, load_trained
 
     point_cfg = OmegaConf.merge(cfg, {"adaptation": adaptation})
-    return llm_planner(point_cfg, arena_key(cfg, split), loaded if loaded is not None else load_trained(cfg, adaptation))
+    return llm_planner(point_cfg, arena_key(cfg, split), load_trained(cfg, adaptation))
 
 
-def _numerics(cfg: DictConfig, planner_name: str) -> dict[str, Any]:
-    """The number format an LLM point decoded in and why (CPU model, bf16 flags, measured ratio): points
-    decoded in bf16 and in fp32 can differ by a command, so every point says which it was."""
-    if planner_name == "rule":
+def _numerics(cfg: DictConfig) -> dict[str, Any]:
+    """The number format an LLM point decoded in and why (CPU model, bf16 flags): points decoded in bf16 and
+    in fp32 can differ by a command, so every point says which it was."""
+    if cfg.eval.planner == "rule":
         return {}
     from voiceplan.llm.numerics import choose_dtype
 
@@ -68,32 +68,53 @@ def _numerics(cfg: DictConfig, planner_name: str) -> dict[str, Any]:
     return {"compute_dtype": str(choice.dtype).removeprefix("torch."), "dtype_choice": choice.record(measured=False)}
 
 
-def run(cfg: DictConfig) -> dict[str, Any]:
-    planner_name, split = str(cfg.eval.planner), str(cfg.eval.split)
+def _family_task_types(examples: list[Example]) -> list[Example]:
+    """Task types named `family/task`, so EGPSR's and GPSR-2024's `count_objects` in one operator split are
+    reported apart (the planner never sees the task type)."""
+    return [e.model_copy(update={"task_type": f"{e.source}/{e.task_type}"}) for e in examples]
+
+
+def _point(cfg: DictConfig) -> EvalPoint:
     spoken = bool(cfg.eval.get("spoken", False))
     wer = None if cfg.eval.wer is None or spoken else float(cfg.eval.wer)
-    adaptation = adaptation_config(cfg) if planner_name != "rule" else OmegaConf.create({"name": "none"})
     try:
-        path = EvalPoint(split, wer, spoken=spoken).path(cfg)
-    except ValueError as exc:  # a WER outside [0, 1], an unknown split
+        return EvalPoint(str(cfg.eval.split), wer, spoken=spoken)
+    except ValueError as exc:  # a WER outside [0, 1]
+        raise StageError(str(exc)) from None
+
+
+def _examples(cfg: DictConfig, point: EvalPoint) -> list[Example]:
+    """The point's dataset; an LLM plans a seeded sample of it (`EvalPoint.llm_sample`), the rule parser all."""
+    try:
+        path = point.path(cfg)
+    except ValueError as exc:  # an unknown split
         raise StageError(str(exc)) from None
     if not Path(path).exists():
-        raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / inject_noise / spoken make it)")
+        raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / make_operator / "
+                         "inject_noise / spoken make it)")
     examples = load_examples(path)
-    if planner_name != "rule" and not spoken:   # an LLM point plans a seeded sample (the profile's size), the
-        # rule parser all; the spoken sample is a sample already (noise.spoken.sample_size)
-        examples = sample_examples(examples, cfg.eval.get("llm_point_sample"), int(cfg.seed), split)
-    name = point_name(planner_name, str(adaptation.name), split, wer, spoken)
+    if cfg.eval.planner != "rule":
+        examples = sample_examples(examples, point.llm_sample(cfg), int(cfg.seed), point.split)
+    if point.split in cfg.eval.family_task_types:
+        examples = _family_task_types(examples)
+    return examples
+
+
+def run(cfg: DictConfig) -> dict[str, Any]:
+    planner_name = str(cfg.eval.planner)
+    adaptation = adaptation_config(cfg) if planner_name != "rule" else OmegaConf.create({"name": "none"})
+    point = _point(cfg)
+    examples = _examples(cfg, point)
+    name = point.name(planner_name, str(adaptation.name))
     values = ("none" if planner_name == "rule" else str(cfg.model.name), planner_name, str(adaptation.name),
-              "spoken" if spoken else "clean" if wer is None else wer, split, len(examples))
-    point = dict(zip(POINT_PARAMS, values))
-    planner = build_planner(cfg, split, adaptation)
-    with tracked_run("evaluate", {**point, **provenance()}, cfg, run_name=name, experiment=EVALUATION,
+              point.level, point.split, len(examples))
+    identity = dict(zip(POINT_PARAMS, values))
+    planner = build_planner(cfg, point.split, adaptation)
+    with tracked_run("evaluate", {**identity, **provenance()}, cfg, run_name=name, experiment=EVALUATION,
                      parent_run_id=dvc_sweep_parent("evaluate", cfg)) as run_log:
         records, metrics = evaluate_planner(planner, examples, desc=f"{planner_name} {name}")
-        overall = metrics["overall"]
-        result = {**point, **{k: overall[k] for k in REPORTED if k in overall},
-                  "by_task_type": metrics.get("by_task_type", {}), **_numerics(cfg, planner_name)}
+        result = {**identity, **summary(metrics["overall"]), "by_task_type": metrics.get("by_task_type", {}),
+                  "by_source": metrics.get("by_source", {}), **_numerics(cfg)}
         metrics_file = Path(cfg.eval.out_dir) / f"{name}.json"
         plans_file = Path(cfg.eval.plans_dir) / f"{name}.jsonl"
         write_json(metrics_file, result)

@@ -1,5 +1,6 @@
-"""Stage `report`: the paper's Fig. 3-5 from our metrics files, their `dvc plots` data, and
-reports/results.md (ours beside the paper's). Nothing is typed here: numbers come from the files."""
+"""Stage `report`: from the evaluation points, the paper's Fig. 3-5, their `dvc plots` data and
+reports/results.md (ours beside the paper's), the baseline's tables and WER figure, and the operator table.
+Nothing is planned or typed here: numbers come from the points' files."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -11,15 +12,16 @@ from voiceplan.io import write_json
 from voiceplan.reporting.measured import Measured
 from voiceplan.reporting.paper import comparisons, load_paper
 from voiceplan.reporting.paper_figures import ablation, generalization, wer_sweep
+from voiceplan.reporting.planner_tables import write_operator_table, write_planner_report
 from voiceplan.reporting.results import write_results
 from voiceplan.tracking import tracked_run
 
 
 def build(cfg: DictConfig) -> dict[str, Any]:
-    """Figures, plot data and results.md under cfg.paths.reports; returns the comparisons."""
+    """Figures, plot data, tables and results.md under cfg.paths.reports; returns the comparisons."""
     reports = Path(cfg.paths.reports)
     spec = cfg.report
-    measured = Measured.load(reports / "metrics", cfg.eval.out_dir)
+    measured = Measured.load(reports / "metrics", cfg.eval.out_dir, trained=str(cfg.adaptation.name))
     model, profile = str(cfg.model.name), str(cfg.profile.name)
     figures_dir, plots_dir = reports / "figures", reports / "plots"
     drawn = {
@@ -33,6 +35,12 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     names = {"fig3": "fig3_generalization", "fig4": "fig4_wer", "fig5": "fig5_ablation"}
     for key, (_, rows) in drawn.items():
         write_json(plots_dir / f"{names[key]}.json", rows)
+    baseline = spec.baseline
+    baseline_figure = write_planner_report(
+        measured, str(baseline.planner), str(baseline.adaptation), clean_splits=list(cfg.eval.splits),
+        wer_splits=list(cfg.noise.eval_splits), spoken_splits=list(cfg.noise.spoken.splits), reports=reports,
+        stem=str(baseline.stem), title=str(baseline.title))
+    write_operator_table(measured, list(cfg.eval.operator_splits), reports / "tables" / "operator.md")
     paper = load_paper()
     compared = comparisons(measured, paper)
     # ours beside the paper's as a metrics file (`dvc metrics show`, MLflow backfill); None: not produced yet
@@ -40,8 +48,10 @@ def build(cfg: DictConfig) -> dict[str, Any]:
                {c.name: {"paper": c.paper, "ours": c.ours, "n": sum(c.n)} for c in compared})
     results = write_results(reports / "results.md", compared, measured, {k: rows for k, (_, rows) in drawn.items()},
                             model=model, profile=profile, paper_model=paper["model"],
-                            figure_paths={k: png for k, (png, _) in drawn.items()})
-    return {"comparisons": compared, "figures": [png for png, _ in drawn.values()], "results": results}
+                            figure_paths={k: png for k, (png, _) in drawn.items()},
+                            clean_splits=list(cfg.eval.splits), operator_splits=list(cfg.eval.operator_splits))
+    return {"comparisons": compared, "figures": [*(png for png, _ in drawn.values()), baseline_figure],
+            "results": results}
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

@@ -35,7 +35,8 @@ def _split_values(spec: dict[str, Any], measured: Measured) -> tuple[list[float]
     for split in spec["splits"]:
         if source in ("llm", "rule"):
             found = [measured.clean(source, split)]
-            need = "reports/metrics/llm.json (stage plan_eval)" if source == "llm" else "reports/metrics/baseline.json"
+            need = (f"reports/metrics/eval/llm-{measured.trained}/{split}-clean.json (stage evaluate_trained_clean)"
+                    if source == "llm" else f"reports/metrics/eval/rule-none/{split}-clean.json (stage evaluate_clean)")
         elif spec.get("reduce") == "min":
             levels = measured.levels(spec["planner"], spec["adaptation"], split)
             found = [measured.point(spec["planner"], spec["adaptation"], split, w) for w in levels] or [None]
@@ -46,7 +47,7 @@ def _split_values(spec: dict[str, Any], measured: Measured) -> tuple[list[float]
         if any(metrics is None or metric not in metrics for metrics in found):
             return [], [], need
         values += [float(metrics[metric]) for metrics in found]
-        sizes.append(int(found[0].get("n", found[0].get("sample_size", 0))))  # one per split
+        sizes.append(int(found[0]["n"]))  # one per split
     return values, sizes, None
 
 

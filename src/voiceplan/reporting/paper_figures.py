@@ -15,7 +15,7 @@ from voiceplan.reporting.measured import Measured
 METRIC_LABELS = {"sr": "SR", "gc": "GC", "ec": "EC", "empty": "empty plans", "sr_or_empty": "SR or empty",
                  "invalid": "invalid (unparseable)"}
 PLANNER_LABELS = {"llm": "LLM planner", "rule": "rule-based baseline"}
-NOT_YET = "LLM results not yet produced (stages plan_eval / evaluate with eval.planner=llm)"
+NOT_YET = "LLM results not yet produced (stages evaluate_untrained / evaluate_trained*)"
 
 
 def _pyplot():

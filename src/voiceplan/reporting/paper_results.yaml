@@ -7,7 +7,8 @@
 # marks them. Model: Phi-3-mini-4k-instruct fine-tuned with LoRA, decoded with grammar-constrained decoding.
 #
 # How ours is computed (`ours`):
-#   source:  llm (reports/metrics/llm.json, the trained model with GCD; per split) | rule (baseline*.json)
+#   source:  llm (the trained default adaptation, LoRA + GCD, on each split's clean commands:
+#            reports/metrics/eval/llm-<adaptation>/<split>-clean.json) | rule (rule-none/<split>-clean.json)
 #            | eval (reports/metrics/eval/<planner>-<adaptation>/<split>-wer_<level>.json)
 #   reduce:  mean (over `splits`) | drop (splits[0] - splits[1]) | min (over splits and every WER level)
 paper: "Large Language Model-Based Robot Task Planning from Voice Command Transcriptions"

@@ -55,11 +55,15 @@ def _comparison_table(rows: Sequence[Comparison]) -> str:
 
 def write_results(path: str | Path, comparisons: Sequence[Comparison], measured: Measured,
                   figures: Mapping[str, Sequence[Mapping[str, Any]]], *, model: str, profile: str,
-                  paper_model: str, figure_paths: Mapping[str, Path]) -> Path:
-    """Every number here comes from `measured` (files the pipeline wrote) or the paper's data file."""
+                  paper_model: str, figure_paths: Mapping[str, Path], clean_splits: Sequence[str],
+                  operator_splits: Sequence[str]) -> Path:
+    """Every number here comes from `measured` (files the pipeline wrote) or the paper's data file; the
+    splits give the order of the sample sizes and the operator rows."""
     # the day only: a rerun on the same machine and day writes the same bytes (DVC sees no change)
     now = datetime.now(timezone.utc).strftime("%Y-%m-%d")
-    sizes = {split: int(m["n"]) for split, m in {**measured.rule, **measured.llm}.items() if "n" in m}
+    # the LLM's sample size where it planned a split, else the rule parser's (it plans every command)
+    sizes = {split: int(m["n"]) for by_split in measured.by_planner(clean_splits).values()
+             for split, m in by_split.items()}
     parts = [
         "# Results: ours beside the paper's\n",
         f"- Model: ours `{model}` (LLM rows), the paper's {paper_model}; profile `{profile}`.",
@@ -69,9 +73,9 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
         " `src/voiceplan/reporting/paper_results.yaml` (cited there).",
     ]
     if not measured.has_llm:
-        parts.append("- **The LLM rows are not yet produced**: `reports/metrics/llm.json` (stage `plan_eval`) and "
-                     "`reports/metrics/eval/llm-*` (stage `evaluate` with `eval.planner=llm`) do not exist yet; the "
-                     "figures show the rule-based baseline only.")
+        parts.append("- **The LLM rows are not yet produced**: `reports/metrics/eval/llm-*` (stages "
+                     "`evaluate_untrained`, `evaluate_trained*`) do not exist yet; the figures show the rule-based "
+                     "baseline only.")
     parts += ["\n## The paper's stated results\n", _comparison_table(comparisons)]
     columns = {"fig3": ["n", "sr", "gc", "ec"], "fig4": ["n", "sr", "ec", "empty", "sr_or_empty"],
                "fig5": ["n", "sr", "ec", "invalid"]}
@@ -81,9 +85,10 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
             "fig4": lambda r: (f"{r['planner']} {r['split']} spoken (measured WER {r['wer']:.3f})" if r.get("spoken")
                                else f"{r['planner']} {r['split']} WER {r['wer']:.1f}"),
             "fig5": lambda r: f"{r['planner']} {r['adaptation']}"}
-    if measured.operator:
-        parts.append("\n## Commands as people say them (held-out operator splits, `reports/metrics/operator.json`)\n")
-        parts.append(markdown_table({f"{planner} {split}": m for planner, by_split in measured.operator.items()
+    operator = measured.by_planner(operator_splits)
+    if operator:
+        parts.append("\n## Commands as people say them (held-out operator splits, `reports/metrics/eval/*/operator_*`)\n")
+        parts.append(markdown_table({f"{planner} {split}": m for planner, by_split in operator.items()
                                      for split, m in by_split.items()},
                                     ["n", "sr", "action_success", "empty", "sr_or_empty"], first="planner, split"))
     for name, rows in figures.items():

@@ -31,8 +31,10 @@ from voiceplan.paths import project_root, tracking_root
 EVALUATION = "evaluation"
 # What identifies an evaluation point (its params; also fields of its metrics file).
 POINT_PARAMS = ("model", "planner", "adaptation", "wer", "split", "sample_size")
-# The stages whose runs are evaluation points (the rest keep one experiment per stage).
-EVALUATION_STAGES = ("evaluate", "evaluate_untrained", "evaluate_trained", "evaluate_spoken")   # dvc.yaml stages running stages/evaluate.py
+# The stages whose runs are evaluation points (the rest keep one experiment per stage): dvc.yaml's matrices of
+# stages/evaluate.py, one point per item.
+EVALUATION_STAGES = ("evaluate", "evaluate_clean", "evaluate_operator", "evaluate_spoken_rule", "evaluate_untrained",
+                     "evaluate_trained", "evaluate_trained_clean", "evaluate_trained_operator", "evaluate_spoken")
 # Set while a Hydra multirun is open: the run id of the sweep's parent run.
 SWEEP_ENV = "VOICEPLAN_SWEEP_RUN_ID"
 
