@@ -125,15 +125,14 @@ def test_evaluate_planner_plans_the_hypotheses_and_scores(cfg, tmp_path: Path) -
 
 
 def test_the_package_imports_nothing(root: Path) -> None:
-    """Importing voiceplan.evaluation loads no submodule, no reporting and no plotting; the training callback's
-    `from voiceplan.evaluation import evaluate_planner` still resolves (on first use)."""
+    """Importing voiceplan.evaluation loads no submodule, no reporting and no plotting: callers import
+    voiceplan.evaluation.run or .points."""
     import subprocess
     import sys
 
-    probe = ("import sys, voiceplan.evaluation as e; "
+    probe = ("import sys, voiceplan.evaluation; "
              "print(sorted(m for m in sys.modules if m.startswith(('voiceplan.', 'matplotlib', 'tqdm')) "
-             "and m != 'voiceplan.evaluation')); print(e.evaluate_planner.__module__)")
+             "and m != 'voiceplan.evaluation'))")
     out = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True,
                          env={"PYTHONPATH": str(root / "src"), "PATH": "/usr/bin:/bin"})
-    loaded, module = out.stdout.splitlines()
-    assert loaded == "[]" and module == "voiceplan.evaluation.run"
+    assert out.stdout.strip() == "[]"
