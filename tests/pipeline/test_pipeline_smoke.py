@@ -75,10 +75,10 @@ def test_smoke_repro_makes_and_scores_the_operator_splits(smoke_repo):
     repo, _ = smoke_repo
     made = yaml.safe_load((repo / "reports/datasets/operator.json").read_text())
     truth = yaml.safe_load((repo / "reports/metrics/ground_truth.json").read_text())
-    scored = yaml.safe_load((repo / "reports/metrics/operator.json").read_text())
     for split in ("operator_gpsr2018", "operator_robocup2024"):
+        scored = yaml.safe_load((repo / "reports/metrics/eval/rule-none" / f"{split}-clean.json").read_text())
         assert made[split]["kept"] > 0 and truth[split]["sr"] == 1.0
-        assert scored["rule"][split]["n"] == made[split]["kept"]
+        assert scored["n"] == made[split]["kept"] and scored["split"] == split
     assert made["operator_train"]["kept"] > 0
 
 
@@ -88,7 +88,7 @@ def test_smoke_repro_prepares_trains_and_evaluates_the_llm(smoke_repo):
     repo, _ = smoke_repo
     params = yaml.safe_load((repo / "params.yaml").read_text())
     locked = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
-    assert {"prepare_model", "train", "plan_eval"} <= set(locked)
+    assert {"prepare_model", "train"} <= set(locked)
     train = json.loads((repo / "reports/metrics/train.json").read_text())
     assert train["trained"] and train["steps"] == params["train"]["max_steps"] and train["evaluations"] >= 1
     assert 0.0 <= train["best_dev_action_success"] <= 1.0
@@ -97,13 +97,14 @@ def test_smoke_repro_prepares_trains_and_evaluates_the_llm(smoke_repo):
     assert json.loads((adapter / "training.json").read_text())["curve"]
     assert (repo / "reports/figures/train_curve.png").stat().st_size > 0
     assert (repo / params["train"]["work_dir"]).is_dir()          # resumable state, outside the DVC outs
-    llm = json.loads((repo / "reports/metrics/llm.json").read_text())
-    assert set(llm) == set(params["eval"]["splits"])
     sizes = params["profile"]["sizes"]["llm_eval"]
-    for split, metrics in llm.items():
-        assert metrics["n"] == sizes[split]
+    name = f"llm-{params['adaptation']['name']}"    # the trained default's clean points (evaluate_trained_clean)
+    for split in params["eval"]["splits"]:
+        assert f"evaluate_trained_clean@{split}" in locked
+        metrics = json.loads((repo / params["eval"]["out_dir"] / name / f"{split}-clean.json").read_text())
+        assert metrics["n"] == sizes[split] and metrics["wer"] == "clean" and metrics["split"] == split
         assert {"sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_empty", "by_task_type"} <= set(metrics)
-        plans = (repo / params["eval"]["llm"]["plans_dir"] / f"{split}.jsonl").read_text().splitlines()
+        plans = (repo / params["eval"]["plans_dir"] / name / f"{split}-clean.jsonl").read_text().splitlines()
         assert len(plans) == sizes[split]
 
 
@@ -124,6 +125,8 @@ def test_smoke_repro_runs_the_llm_matrices_and_the_operator_llm(smoke_repo):
                            .read_text())
         assert point["planner"] == "llm" and point["adaptation"] == adaptation
         assert point["n"] == params["profile"]["sizes"]["llm_point"]
-    scored = json.loads((repo / "reports/metrics/operator.json").read_text())
     for split in params["eval"]["operator_splits"]:
-        assert scored["llm"][split]["n"] == params["profile"]["sizes"]["llm_operator"]
+        assert f"evaluate_trained_operator@{split}" in locked
+        point = repo / evaluation["out_dir"] / f"llm-{params['adaptation']['name']}" / f"{split}-clean.json"
+        scored = json.loads(point.read_text())
+        assert scored["n"] == params["profile"]["sizes"]["llm_operator"]
