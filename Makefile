@@ -17,12 +17,13 @@ export PYTHONUNBUFFERED := 1
 # stages run `python`: the project venv's
 export PATH := $(CURDIR)/$(BIN):$(PATH)
 
-.PHONY: setup repro test bench ui screenshot params system-deps clean-venv help
+.PHONY: setup repro test bench gpu ui screenshot params system-deps clean-venv help
 
 help:
 	@echo "make repro   set up, then run the whole DVC pipeline (profile from params.yaml: quick)"
 	@echo "make test    set up, then the test suite (includes a smoke-profile dvc repro)"
 	@echo "make bench   speed/memory benchmarks -> reports/bench/"
+	@echo "make gpu     the paper's setting trained and scored on one GPU -> reports/gpu/<device>/ (PHI3=DIR: local Phi-3)"
 	@echo "make ui      MLflow UI on http://127.0.0.1:5000 (prints the evaluation runs table's URL)"
 	@echo "make screenshot  regenerate reports/figures/mlflow_ui.png (headless chromium)"
 	@echo "make params  recompose params.yaml from conf/ (after editing conf/)"
@@ -66,6 +67,11 @@ test: setup system-deps
 
 bench: setup
 	$(BIN)/python -m voiceplan.bench
+
+# The GPU path (README "The GPU path"): Phi-3 from PHI3=DIR (or $$VOICEPLAN_PHI3), else the default model, with
+# the paper's recipe; GPU_ARGS passes more (e.g. --allow-cpu, or `-- train.budget_minutes=3`)
+gpu: setup
+	$(BIN)/python -m voiceplan.gpu_run $(if $(PHI3),--phi3 $(PHI3)) $(GPU_ARGS)
 
 ui: setup
 	$(BIN)/python -m voiceplan.tracking.ui --host 127.0.0.1 --port 5000
