@@ -53,24 +53,45 @@ plots:
   - reports/figures/fig5_ablation.png
   - reports/figures/train_curve.png
 
+
+
 stages:
   generate_commands:
     cmd: python stages/generate_commands.py --from-params
     deps:
       - stages/generate_commands.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/generate_commands.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/commands
-      - src/voiceplan/language
       - src/voiceplan/arenas
+      - src/voiceplan/commands/__init__.py
+      - src/voiceplan/commands/builder.py
+      - src/voiceplan/commands/draft.py
+      - src/voiceplan/commands/egpsr.py
+      - src/voiceplan/commands/followups.py
+      - src/voiceplan/commands/generate.py
+      - src/voiceplan/commands/gpsr.py
+      - src/voiceplan/commands/gpsr2024.py
+      - src/voiceplan/commands/map_check.py
+      - src/voiceplan/commands/objects.py
+      - src/voiceplan/commands/people.py
+      - src/voiceplan/commands/places.py
+      - src/voiceplan/commands/recipes.py
+      - src/voiceplan/commands/registry.py
+      - src/voiceplan/commands/scene.py
+      - src/voiceplan/commands/templates.py
+      - src/voiceplan/commands/words.py
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
-      - src/voiceplan/plans
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/generate_commands.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/plans/steps.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/world
     params:
       - seed
@@ -85,20 +106,20 @@ stages:
     cmd: python stages/convert_alfred.py --from-params
     deps:
       - stages/convert_alfred.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/convert_alfred.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
       - src/voiceplan/alfred
       - src/voiceplan/arenas
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/convert_alfred.py
       - src/voiceplan/plans/__init__.py
-      - src/voiceplan/plans/parse.py
       - src/voiceplan/plans/schema.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/world
     params:
       - seed
@@ -112,16 +133,17 @@ stages:
     cmd: python stages/summarize_datasets.py --from-params
     deps:
       - stages/summarize_datasets.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/summarize_datasets.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
       - src/voiceplan/io.py
       - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/summarize_datasets.py
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/figures.py
       - src/voiceplan/reporting/tables.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
       - reports/datasets/commands.json
       - reports/datasets/alfred.json
     params:
@@ -142,20 +164,33 @@ stages:
     cmd: python stages/check_ground_truth.py --from-params
     deps:
       - stages/check_ground_truth.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/check_ground_truth.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/sim
-      - src/voiceplan/datasets
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/check_ground_truth.py
       - src/voiceplan/plans/__init__.py
       - src/voiceplan/plans/parse.py
       - src/voiceplan/plans/schema.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/world
       - data/commands
       - data/alfred
@@ -171,20 +206,44 @@ stages:
     cmd: python stages/make_operator.py --from-params
     deps:
       - stages/make_operator.py
+      - src/voiceplan/arenas
+      - src/voiceplan/commands/__init__.py
+      - src/voiceplan/commands/builder.py
+      - src/voiceplan/commands/draft.py
+      - src/voiceplan/commands/egpsr.py
+      - src/voiceplan/commands/followups.py
+      - src/voiceplan/commands/generate.py
+      - src/voiceplan/commands/gpsr.py
+      - src/voiceplan/commands/gpsr2024.py
+      - src/voiceplan/commands/map_check.py
+      - src/voiceplan/commands/objects.py
+      - src/voiceplan/commands/people.py
+      - src/voiceplan/commands/places.py
+      - src/voiceplan/commands/recipes.py
+      - src/voiceplan/commands/registry.py
+      - src/voiceplan/commands/scene.py
+      - src/voiceplan/commands/templates.py
+      - src/voiceplan/commands/words.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/operator/__init__.py
+      - src/voiceplan/operator/build.py
+      - src/voiceplan/operator/frames.py
+      - src/voiceplan/operator/paraphrase.py
+      - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/make_operator.py
       - src/voiceplan/pipeline/generate_commands.py
+      - src/voiceplan/pipeline/make_operator.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/plans/steps.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
-      - src/voiceplan/operator
-      - src/voiceplan/commands
-      - src/voiceplan/language
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas
-      - src/voiceplan/plans
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/world
       - data/commands
       - data/alfred
@@ -202,22 +261,25 @@ stages:
     cmd: python stages/inject_noise.py --from-params
     deps:
       - stages/inject_noise.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/inject_noise.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
       - src/voiceplan/asr/__init__.py
       - src/voiceplan/asr/noise.py
       - src/voiceplan/asr/phonetic.py
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas/__init__.py
-      - src/voiceplan/arenas/model.py
+      - src/voiceplan/asr/wer.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/inject_noise.py
       - src/voiceplan/plans/__init__.py
-      - src/voiceplan/plans/parse.py
       - src/voiceplan/plans/schema.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/world
       - data/commands
       - data/alfred
@@ -235,28 +297,29 @@ stages:
     cmd: python stages/spoken.py --from-params
     deps:
       - stages/spoken.py
-      - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/pipeline/spoken.py
-      - src/voiceplan/runner/__init__.py
-      - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
-      - src/voiceplan/io.py
-      - src/voiceplan/paths.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
       - src/voiceplan/asr/__init__.py
-      - src/voiceplan/asr/speech.py
-      - src/voiceplan/asr/recognize.py
       - src/voiceplan/asr/diverse_beam.py
       - src/voiceplan/asr/models.py
       - src/voiceplan/asr/models.yaml
+      - src/voiceplan/asr/recognize.py
+      - src/voiceplan/asr/speech.py
       - src/voiceplan/asr/spoken.py
-      - src/voiceplan/asr/noise.py
-      - src/voiceplan/asr/phonetic.py
-      - src/voiceplan/datasets
-      - src/voiceplan/arenas/__init__.py
-      - src/voiceplan/arenas/model.py
+      - src/voiceplan/asr/wer.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
+      - src/voiceplan/io.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/spoken.py
       - src/voiceplan/plans/__init__.py
-      - src/voiceplan/plans/parse.py
       - src/voiceplan/plans/schema.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/world
       - data/commands
     params:
@@ -305,15 +368,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -324,7 +379,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -376,15 +430,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -395,7 +441,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -448,15 +493,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -467,7 +504,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -519,15 +555,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -538,7 +566,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -565,15 +592,17 @@ stages:
     cmd: python stages/prepare_model.py --from-params
     deps:
       - stages/prepare_model.py
-      - src/voiceplan/pipeline/prepare_model.py
-      - src/voiceplan/llm/models.py
       - src/voiceplan/io.py
-      - src/voiceplan/llm
+      - src/voiceplan/llm/__init__.py
+      - src/voiceplan/llm/models.py
+      - src/voiceplan/llm/numerics.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/prepare_model.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
     params:
       - model
     outs:
@@ -583,29 +612,62 @@ stages:
   # (outside the outs, which DVC deletes before running the stage), so a killed run resumes there.
   train:
     cmd: python stages/train.py --from-params
+    # deps: exactly the stage's import closure (tests/test_dvc_deps.py). The code that trains (the closure of
+    # voiceplan.training.run) is also in the checkpoint's stamp (voiceplan.training.fingerprint); the stage
+    # itself adds only its output writing, MLflow logging and the curve figure. An edit that does not change
+    # training is accepted with `dvc commit train` (README).
     deps:
       - stages/train.py
-      - src/voiceplan/pipeline/train.py
-      - src/voiceplan/pipeline/llm_planning.py
-      - src/voiceplan/training
-      - src/voiceplan/llm
-      - src/voiceplan/planners
-      - src/voiceplan/evaluation
-      - src/voiceplan/sim
-      - src/voiceplan/reporting/train_curve.py
-      - src/voiceplan/alfred
-      - src/voiceplan/arenas
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py      # ALFRED's object names, for the grammar
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
       - src/voiceplan/datasets
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/run.py    # ... and scores it in the simulator
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
-      - src/voiceplan/language
+      - src/voiceplan/llm            # model, prompt, retrieval, grammar, decoding, number format
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
-      - src/voiceplan/plans
-      - src/voiceplan/reporting
+      - src/voiceplan/pipeline/train.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/llm.py      # the dev evaluation plans with the planner every stage builds
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/figures.py
+      - src/voiceplan/reporting/train_curve.py
       - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/closure.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/tracking
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/training/__init__.py
+      - src/voiceplan/training/batching.py
+      - src/voiceplan/training/callback.py
+      - src/voiceplan/training/checkpoints.py
+      - src/voiceplan/training/data.py
+      - src/voiceplan/training/fingerprint.py
+      - src/voiceplan/training/loss.py
+      - src/voiceplan/training/resume_pack.py
+      - src/voiceplan/training/run.py
+      - src/voiceplan/training/sft.py
       - src/voiceplan/world
       - ${train.data}
       - models/${model.name}
@@ -614,9 +676,15 @@ stages:
       - model
       - adaptation
       - prompt
-      - decoding
+      - decoding.dtype
+      - decoding.max_new_tokens
+      - decoding.grammar
       - limits
       - train
+      - arenas                          # the dev commands' worlds
+      - data.commands.splits            # which arena each split is in (datasets.splits.arena_key)
+      - data.operator.eval_splits
+      - data.operator.train
     outs:
       - ${train.out_dir}
       - reports/plots/train_curve.json:
@@ -660,15 +728,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -679,7 +739,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -742,15 +801,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -761,7 +812,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -821,15 +871,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -840,7 +882,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -902,15 +943,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -921,7 +954,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
@@ -983,15 +1015,7 @@ stages:
       - src/voiceplan/planners/base.py
       - src/voiceplan/planners/llm.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule/__init__.py
-      - src/voiceplan/planners/rule/frame_to_plan.py
-      - src/voiceplan/planners/rule/grammar.py
-      - src/voiceplan/planners/rule/grammar.yaml
-      - src/voiceplan/planners/rule/lexicon.py
-      - src/voiceplan/planners/rule/mapview.py
-      - src/voiceplan/planners/rule/normalise.py
-      - src/voiceplan/planners/rule/parser.py
-      - src/voiceplan/planners/rule/planner.py
+      - src/voiceplan/planners/rule
       - src/voiceplan/plans
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
@@ -1002,7 +1026,6 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/files.py
       - src/voiceplan/sim/goals.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py

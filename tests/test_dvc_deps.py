@@ -1,9 +1,11 @@
-"""Every stage's `deps` in dvc.yaml cover the voiceplan code it runs, so editing a module (a figure
-function, a split loader) reruns exactly the stages whose outputs it can change.
+"""Every stage's `deps` in dvc.yaml are exactly the voiceplan code it runs, so editing a module (a figure
+function, a split loader) reruns exactly the stages whose outputs it can change, and no others.
 
-A stage's code is the import closure (grimp, static, including imports inside functions) of the
-voiceplan modules its `stages/<stage>.py` imports, plus every package those modules are loaded through,
-plus the package data files (`*.yaml`) a module names.
+A stage's code is the import closure (static, including imports inside functions) of the voiceplan
+modules its `stages/<stage>.py` imports, plus every package those modules are loaded through, plus the
+package data files (`*.yaml`) a module names: voiceplan.runner.closure, the reader the train stage's
+checkpoint stamp uses too, checked here against grimp's import graph. A directory dep is allowed only when
+every file under it is in the closure; otherwise the files are listed.
 """
 from __future__ import annotations
 
@@ -51,44 +53,28 @@ def script_imports(script: Path) -> set[str]:
 def dynamic_imports() -> dict[str, set[str]]:
     """Modules loaded with importlib from registries grimp cannot read: importer -> what it loads."""
     from voiceplan.cli import SUBCOMMAND_MODULES
-    from voiceplan.planners.base import PLANNERS
+    from voiceplan.planners.registry import PLANNERS
 
     return {
-        "voiceplan.planners.base": {spec.split(":")[0] for spec in PLANNERS.values()},
+        "voiceplan.planners.registry": {spec.split(":")[0] for spec in PLANNERS.values()},
         "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in ("gpsr", "egpsr", "gpsr2024")},
         "voiceplan.cli": set(SUBCOMMAND_MODULES),
     }
 
 
-def closure(graph: grimp.ImportGraph, roots: set[str]) -> set[str]:
-    """The modules loading `roots` executes: their imports, transitively, and each one's parent packages."""
-    dynamic = dynamic_imports()
-    done: set[str] = set()
-    todo = [m for m in roots if m in graph.modules]
-    while todo:
-        module = todo.pop()
-        if module in done:
-            continue
-        done.add(module)
-        parts = module.split(".")
-        todo.extend(".".join(parts[:i]) for i in range(1, len(parts)))
-        todo.extend(graph.find_modules_directly_imported_by(module))
-        todo.extend(dynamic.get(module, ()))
-    return done
+def grimp_closure(graph: grimp.ImportGraph, roots: set[str]) -> set[str]:
+    """The same closure with grimp's import graph as the source of direct imports (a check of our reader)."""
+    from voiceplan.runner.closure import closure
+
+    return closure(roots, dynamic_imports(), root=SRC, direct=graph.find_modules_directly_imported_by)
 
 
 def stage_code(graph: grimp.ImportGraph, stage: str) -> set[Path]:
     """The source and data files under src/voiceplan that running `stage` reads."""
+    from voiceplan.runner.closure import closure_files
+
     script = ROOT / STAGES[stage]["cmd"].split()[1]
-    files = set()
-    for module in closure(graph, script_imports(script)):
-        path = module_file(module)
-        files.add(path)
-        files.update(path.parent / name for name in _DATA_FILE.findall(path.read_text(encoding="utf-8"))
-                     if (path.parent / name).exists())
-    # the root package holds only the version string (test_root_package_is_inert): no stage lists it
-    files.discard(SRC / "voiceplan" / "__init__.py")
-    return files
+    return closure_files(script_imports(script), dynamic_imports(), root=SRC)
 
 
 def covered(path: Path, deps: list[Path]) -> bool:
@@ -123,14 +109,46 @@ def test_root_package_is_inert() -> None:
     assert not [n for n in ast.walk(tree) if isinstance(n, (ast.Import, ast.ImportFrom))]
 
 
+def test_package_inits_import_nothing() -> None:
+    """Importing one module never drags in its siblings (issue 18): a package `__init__` holds its docstring."""
+    heavy = {}
+    for init in sorted(SRC.joinpath("voiceplan").rglob("__init__.py")):
+        tree = ast.parse(init.read_text(encoding="utf-8"))
+        found = [n.lineno for n in ast.walk(tree) if isinstance(n, (ast.Import, ast.ImportFrom))
+                 and not (isinstance(n, ast.ImportFrom) and n.module == "__future__")]
+        if found:
+            heavy[str(init.relative_to(SRC))] = found
+    assert not heavy, f"package __init__ files that import (line numbers): {heavy}"
+
+
+@pytest.mark.parametrize("stage", sorted(STAGES))
+def test_the_closure_reader_agrees_with_grimp(graph: grimp.ImportGraph, stage: str) -> None:
+    from voiceplan.runner.closure import closure
+
+    roots = script_imports(ROOT / STAGES[stage]["cmd"].split()[1])
+    assert closure(roots, dynamic_imports(), root=SRC) == grimp_closure(graph, roots)
+
+
+@pytest.mark.parametrize("stage", sorted(STAGES))
+def test_directory_deps_hold_only_code_the_stage_runs(graph: grimp.ImportGraph, stage: str) -> None:
+    code = stage_code(graph, stage)
+    loose = {str(d.relative_to(ROOT)): sorted(str(f.relative_to(d)) for f in d.rglob("*")
+                                              if f.is_file() and f.suffix in (".py", ".yaml") and f not in code)
+             for d in listed(stage) if SRC in d.parents and d.is_dir()}
+    loose = {d: files for d, files in loose.items() if files}
+    assert not loose, f"{stage}: directory deps hold files the stage never runs (list the files instead): {loose}"
+
+
 def test_closure_follows_parent_packages_and_function_imports(graph: grimp.ImportGraph) -> None:
-    mods = closure(graph, {"voiceplan.pipeline.check_ground_truth"})
-    # `from voiceplan.sim import score` sits inside a function; voiceplan.sim's __init__ loads the executor
-    assert {"voiceplan.sim", "voiceplan.sim.executor", "voiceplan.pipeline"} <= mods
+    mods = grimp_closure(graph, {"voiceplan.pipeline.check_ground_truth"})
+    # `from voiceplan.sim.metrics import score` sits inside a function; importing it runs voiceplan.sim's __init__
+    assert {"voiceplan.sim", "voiceplan.sim.metrics", "voiceplan.pipeline"} <= mods
 
 
 def test_every_importlib_registry_is_declared(graph: grimp.ImportGraph) -> None:
     dynamic = dynamic_imports()
-    users = {m for m in graph.modules if "import_module(" in module_file(m).read_text(encoding="utf-8")}
+    from voiceplan.runner.closure import loads_by_name
+
+    users = {m for m in graph.modules if loads_by_name(m, SRC)}
     assert users <= set(dynamic), f"declare what these load in dynamic_imports(): {sorted(users - set(dynamic))}"
     assert all(m in graph.modules for loaded in dynamic.values() for m in loaded)

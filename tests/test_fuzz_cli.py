@@ -261,7 +261,7 @@ def test_truncated_reason_says_so(tmp_path: Path) -> None:
 
 def test_non_finite_map_distance_is_refused_with_the_reason() -> None:
     from voiceplan.arenas.model import load_arena
-    from voiceplan.planners.base import get_planner
+    from voiceplan.planners.registry import get_planner
 
     planner = get_planner("rule", load_arena(ENV))
     for bad in (float("nan"), float("inf"), -float("inf")):

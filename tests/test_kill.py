@@ -144,7 +144,7 @@ def _tracked_sleeper(tmp_path: Path, repo: Path) -> tuple[subprocess.Popen[str],
     script = textwrap.dedent(f"""
         import sys, time
         from voiceplan.io import atomic_path
-        from voiceplan.tracking import tracked_run
+        from voiceplan.tracking.mlflow_run import tracked_run
         with tracked_run("killtest", {{"a": 1}}) as log, atomic_path({str(tmp_path / 'out.txt')!r}) as tmp:
             tmp.write_text("partial")
             print("ready", flush=True)

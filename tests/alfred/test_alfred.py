@@ -8,7 +8,8 @@ from pathlib import Path
 import jsonschema
 import pytest
 
-from voiceplan.alfred import Unconvertible, convert_split, convert_trajectory
+from voiceplan.alfred.convert import convert_split, convert_trajectory
+from voiceplan.alfred.scene import Unconvertible
 from voiceplan.alfred.trajectory import load_trajectory
 from voiceplan.io import write_jsonl
 from voiceplan.plans.schema import plan_json_schema

@@ -2,7 +2,7 @@ import random
 
 import pytest
 
-from voiceplan.arenas import load_arena
+from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.semantic_map import semantic_map
 from voiceplan.commands.builder import WorldBuilder
 

@@ -13,10 +13,8 @@ import pytest
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.asr.bench_noise import SWEEP, sample_commands
-from voiceplan.asr.noise import (
-    NoiseModel, catastrophic, catastrophic_examples, corrupt, hypotheses, measure_wer, noise_summary,
-    noisy_copy, normalise_words, word_error_rate,
-)
+from voiceplan.asr.noise import NoiseModel, catastrophic, catastrophic_examples, corrupt, hypotheses, noisy_copy
+from voiceplan.asr.wer import measure_wer, noise_summary, normalise_words, word_error_rate
 from voiceplan.datasets.example import Example
 from voiceplan.plans.schema import actions
 from voiceplan.world.goals import RobotAt

@@ -7,7 +7,7 @@ import pytest
 
 from speech_marks import has_tiny, needs_espeak, needs_tiny
 from voiceplan.asr import speech
-from voiceplan.asr.noise import word_error_rate
+from voiceplan.asr.wer import word_error_rate
 from voiceplan.asr.recognize import RecognitionError, Recognizer, compression_ratio, normalize_transcript
 
 COMMAND = "bring me a coke from the kitchen counter"

@@ -11,7 +11,9 @@ from functools import lru_cache
 import pytest
 
 from voiceplan.arenas.model import Arena, load_arena
-from voiceplan.commands import followups, generate_split, gpsr2024, scene, task_kinds
+from voiceplan.commands import followups, gpsr2024, scene
+from voiceplan.commands.generate import generate_split
+from voiceplan.commands.registry import task_kinds
 from voiceplan.commands.builder import NotExecutable, WorldBuilder
 from voiceplan.commands.registry import REGISTRY, TaskContext
 from voiceplan.commands.gpsr2024 import template_count

@@ -11,7 +11,10 @@ import jsonschema
 import pytest
 
 from voiceplan.arenas.model import load_arena
-from voiceplan.commands import NotExecutable, TaskContext, WorldBuilder, egpsr, generate_split, gpsr, task_kinds
+from voiceplan.commands import egpsr, gpsr
+from voiceplan.commands.builder import NotExecutable, WorldBuilder
+from voiceplan.commands.generate import generate_split
+from voiceplan.commands.registry import TaskContext, task_kinds
 from voiceplan.commands.draft import Draft
 from voiceplan.commands.map_check import leaves_out_location, nearest_in_map_check
 from voiceplan.commands.objects import object_matches
@@ -269,7 +272,7 @@ def test_doors_need_doors():
 @pytest.mark.parametrize("family", list(FAMILIES))
 @pytest.mark.parametrize("arena_name", ARENAS)
 def test_every_ground_truth_plan_succeeds_in_the_simulator(splits, family, arena_name):
-    from voiceplan.sim import score
+    from voiceplan.sim.metrics import score
 
     failures = []
     for e in splits[family, arena_name]:

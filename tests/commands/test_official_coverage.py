@@ -11,10 +11,10 @@ from typing import Any
 import pytest
 import yaml
 
-from voiceplan.arenas import load_arena
+from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.commands import egpsr, followups, gpsr, gpsr2024
-from voiceplan.planners.rule import RulePlanner
+from voiceplan.planners.rule.planner import RulePlanner
 from voiceplan.language.vocabulary import vocabulary
 
 TABLES: dict[str, dict[str, dict[str, list[str]]]] = {

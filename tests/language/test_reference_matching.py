@@ -11,12 +11,12 @@ from functools import lru_cache
 
 import pytest
 
-from voiceplan.arenas import load_arena
+from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.model import Arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.commands.objects import object_matches, spec_matches
 from voiceplan.commands.people import Who
-from voiceplan.language import person_info_matches, person_matches, refers_to_object
+from voiceplan.language.refs import person_info_matches, person_matches, refers_to_object
 from voiceplan.planners.rule.frame_to_plan import Knowledge
 from voiceplan.planners.rule.mapview import read_map
 from voiceplan.sim.refs import WorldIndex

@@ -30,7 +30,7 @@ COMMANDS = ["go to the kitchen", "bring me a cola from the desk", "find a person
 
 def _plans(tiny_cfg: dict[str, Any], batch_size: int) -> list[dict[str, Any]]:
     from voiceplan.arenas.model import load_arena
-    from voiceplan.planners.base import get_planner
+    from voiceplan.planners.registry import get_planner
 
     planner = get_planner("llm", load_arena(ENV), model=tiny_cfg["checkpoint"], adaptation="gcd",
                           batch_size=batch_size)

@@ -128,7 +128,7 @@ def test_huge_maps_are_refused_before_the_model(tiny_cfg: dict[str, Any], tmp_pa
     src, dst = tmp_path / "in.jsonl", tmp_path / "out.jsonl"
     src.write_text(json.dumps({"id": "r", "command": "go", "map": rooms}) + "\n"
                    + json.dumps({"id": "n", "command": "go", "map": names}) + "\n", encoding="utf-8")
-    from voiceplan.planners.base import get_planner
+    from voiceplan.planners.registry import get_planner
     from voiceplan.planners.batch import plan_file
 
     planner = get_planner("llm", None, model=tiny_cfg["checkpoint"], adaptation="none")
@@ -250,7 +250,7 @@ def test_one_hypothesis_length_limit(tiny_cfg: dict[str, Any], tmp_path: Path) -
     """The LLM cut every hypothesis to 300 characters while --max-chars was 10,000: now --max-chars alone."""
     from voiceplan.arenas.model import load_arena
     from voiceplan.arenas.semantic_map import arena_semantic_map
-    from voiceplan.planners.base import get_planner
+    from voiceplan.planners.registry import get_planner
 
     arena = load_arena(ENV)
     planner = get_planner("llm", arena, model=tiny_cfg["checkpoint"], adaptation="none")
@@ -345,7 +345,7 @@ def test_a_missing_input_is_reported_before_the_model_loads(tmp_path: Path,
 def test_free_text_without_gcd_is_bounded_like_the_grammar(tiny_cfg: dict[str, Any]) -> None:
     """Without GCD the model may copy a transcript's `say` of any length; the grammar's bound applies after
     parsing, so an over-long text is the empty plan, scored invalid, as GCD could never write it."""
-    from voiceplan.planners.base import get_planner
+    from voiceplan.planners.registry import get_planner
 
     planner = get_planner("llm", None, model=tiny_cfg["checkpoint"], adaptation="none")
     speech = json.dumps({"actions": [{"action": "say", "text": "pwned " * 30}]})

@@ -7,7 +7,8 @@ import pytest
 from jsonschema import Draft202012Validator
 
 from voiceplan.llm.grammar import plan_schema
-from voiceplan.planners.base import PLANNERS, PlanResult, get_planner
+from voiceplan.planners.base import PlanResult
+from voiceplan.planners.registry import PLANNERS, get_planner
 from voiceplan.planners.llm import LLMPlanner
 
 

@@ -168,8 +168,8 @@ def _param(row):
 
 @pytest.mark.parametrize(("family", "kind", "form"), [_param(r) for r in _rows()])
 def test_rule_planner_accepts(family, kind, form):
-    from voiceplan.planners import get_planner
-    from voiceplan.sim import score
+    from voiceplan.planners.registry import get_planner
+    from voiceplan.sim.metrics import score
 
     arena, first = samples(family)
     example = first[kind]
@@ -193,7 +193,7 @@ ISSUE_EXAMPLES = [
 
 @pytest.mark.parametrize(("command", "actions"), ISSUE_EXAMPLES)
 def test_issue_examples(command, actions):
-    from voiceplan.planners import get_planner
+    from voiceplan.planners.registry import get_planner
 
     result = get_planner("rule", load_arena("robocup2024")).plan([command], None)
     assert [a["action"] for a in result.plan.to_dict()["actions"]] == actions, result.reason
@@ -202,7 +202,7 @@ def test_issue_examples(command, actions):
 @pytest.mark.parametrize("command", ["the cola i mean the sprite", "uh um", "please please", "could you",
                                      "robot, the the kitchen", "bring me the cola, I mean the sprite"])
 def test_garbage_still_gets_the_empty_plan_with_a_reason(command):
-    from voiceplan.planners import get_planner
+    from voiceplan.planners.registry import get_planner
 
     result = get_planner("rule", load_arena("robocup2024")).plan([command], None)
     assert not result.plan.actions and result.reason

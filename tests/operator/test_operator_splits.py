@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from voiceplan.operator import normalise_command
+from voiceplan.operator.paraphrase import normalise_command
 from voiceplan.datasets.splits import dataset_path, load_examples
 
 from operator_smoke import build, with_alfred
@@ -45,7 +45,9 @@ def test_a_leaking_rendering_is_drawn_again():
     import random
 
     from voiceplan.arenas.model import load_arena
-    from voiceplan.operator import load_templates, paraphrase, resay
+    from voiceplan.operator.paraphrase import paraphrase
+    from voiceplan.operator.build import resay
+    from voiceplan.operator.paraphrase import load_templates
     from voiceplan.pipeline.generate_commands import generate_examples
 
     arena = load_arena("gpsr2018")

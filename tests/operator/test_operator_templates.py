@@ -7,7 +7,8 @@ import pytest
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.commands.registry import task_kinds
-from voiceplan.operator import load_templates, normalise_command, paraphrase
+from voiceplan.operator.paraphrase import paraphrase
+from voiceplan.operator.paraphrase import load_templates, normalise_command
 from voiceplan.operator.paraphrase import applicable
 from voiceplan.pipeline.generate_commands import generate_examples
 

@@ -11,7 +11,7 @@ import pytest
 from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.limits import default_limits
-from voiceplan.planners.base import get_planner
+from voiceplan.planners.registry import get_planner
 from voiceplan.planners.request import EMPTY_COMMAND, check_map, refusal
 
 GO = ["go to the kitchen"]

@@ -8,20 +8,20 @@ from functools import lru_cache
 
 import pytest
 
-from voiceplan.arenas import load_arena
+from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.model import Arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
-from voiceplan.commands import generate_split
+from voiceplan.commands.generate import generate_split
 from voiceplan.datasets.example import Example
-from voiceplan.planners.base import get_planner
-from voiceplan.planners.rule import RulePlanner
+from voiceplan.planners.registry import get_planner
+from voiceplan.planners.rule.planner import RulePlanner
 from voiceplan.planners.rule.grammar import GrammarError, compile_form
 from voiceplan.planners.rule.lexicon import build_lexicon
 from voiceplan.planners.rule.mapview import read_map
 from voiceplan.planners.rule.normalise import normalise
 from voiceplan.planners.rule.parser import default_grammar, grammar_spec
 from voiceplan.language.vocabulary import vocabulary
-from voiceplan.sim import score
+from voiceplan.sim.metrics import score
 
 # (family, arena) of every generated split of the pipeline
 FAMILIES = [("gpsr", "gpsr2018"), ("egpsr", "gpsr2018"), ("gpsr2024", "gpsr2018"), ("gpsr2024", "robocup2024")]
@@ -253,9 +253,9 @@ def test_planning_loads_neither_the_generators_nor_the_simulator() -> None:
     import subprocess
     import sys
 
-    code = ("import sys; from voiceplan.arenas import load_arena; "
+    code = ("import sys; from voiceplan.arenas.model import load_arena; "
             "from voiceplan.arenas.semantic_map import arena_semantic_map; "
-            "from voiceplan.planners.rule import RulePlanner; arena = load_arena('gpsr2018'); "
+            "from voiceplan.planners.rule.planner import RulePlanner; arena = load_arena('gpsr2018'); "
             "result = RulePlanner(arena).plan(['bring me a coke from the counter'], arena_semantic_map(arena)); "
             "assert result.actions, result.reason; "
             "print(sorted(m for m in sys.modules if m.startswith(('voiceplan.commands', 'voiceplan.sim'))))")

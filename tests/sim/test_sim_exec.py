@@ -4,7 +4,10 @@ from __future__ import annotations
 import pytest
 
 from voiceplan.plans.schema import Action, Plan, actions
-from voiceplan.sim import WorldError, check_goals, compile_world, execute
+from voiceplan.sim.compile import compile_world
+from voiceplan.sim.executor import execute
+from voiceplan.sim.goals import check_goals
+from voiceplan.sim.refs import WorldError
 from voiceplan.sim.executor import Executor
 from voiceplan.world import goals as g
 from voiceplan.world.state import Location, Person, WorldObject, WorldState
@@ -501,7 +504,7 @@ def test_gender_word_as_person_reference(world):
 
 
 def test_execute_accepts_plan_json(world):
-    from voiceplan.plans import PlanError
+    from voiceplan.plans.parse import PlanError
 
     assert execute('{"actions": [{"action": "move_to", "destination": "table"}]}', world).state.robot == "table"
     with pytest.raises(PlanError, match="not JSON"):

@@ -8,8 +8,9 @@ import pytest
 from voiceplan.datasets.example import Example
 from voiceplan.io import read_json
 from voiceplan.plans.schema import Plan, actions
-from voiceplan.plans import parse_plan
-from voiceplan.sim import aggregate, evaluate, score, simulate_files
+from voiceplan.plans.parse import parse_plan
+from voiceplan.sim.files import simulate_files
+from voiceplan.sim.metrics import aggregate, evaluate, score
 from voiceplan.sim.bench import bench_simulator, synth_examples
 from voiceplan.world import goals as g
 from voiceplan.world.state import Location, Person, WorldObject, WorldState

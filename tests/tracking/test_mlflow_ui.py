@@ -16,7 +16,7 @@ def test_ui_lists_our_experiments_and_a_runs_metrics(tmp_path, monkeypatch):
     pytest.importorskip("playwright.sync_api", reason="playwright not installed (pip install -e '.[dev]')")
     import mlflow
 
-    from voiceplan.tracking import EVALUATION, tracked_run
+    from voiceplan.tracking.mlflow_run import EVALUATION, tracked_run
     from voiceplan.tracking.screenshot import browser_page, mlflow_server, show
 
     uri = f"sqlite:///{tmp_path / 'mlflow.db'}"

@@ -53,7 +53,7 @@ def noisy_train() -> list[Example]:
     catastrophic copies."""
     from voiceplan.arenas.model import load_arena
     from voiceplan.asr.noise import NoiseModel
-    from voiceplan.commands import generate_split
+    from voiceplan.commands.generate import generate_split
 
     arena = load_arena("gpsr2018")
     clean = []

@@ -1,5 +1,5 @@
-"""Where resumable state lives: atomic publishing of the kept adapter, the run fingerprint, complete checkpoints;
-and stage train with an adaptation that has nothing to train."""
+"""Where resumable state lives: atomic publishing of the kept adapter, complete checkpoints; and stage train
+with an adaptation that has nothing to train (the run's stamp: test_fingerprint.py)."""
 from __future__ import annotations
 
 import json
@@ -7,7 +7,7 @@ import json
 import pytest
 
 from voiceplan.training.callback import STATE_FILE
-from voiceplan.training.checkpoints import last_checkpoint, prepare_work_dir, publish_dir
+from voiceplan.training.checkpoints import last_checkpoint, publish_dir
 
 
 def test_publish_dir_swaps_whole_directories(tmp_path):
@@ -19,15 +19,6 @@ def test_publish_dir_swaps_whole_directories(tmp_path):
         publish_dir(target, lambda d: (_ for _ in ()).throw(RuntimeError("killed mid-write")))
     assert (target / "a.txt").read_text() == "two"                 # a failed write leaves the previous one
     assert sorted(p.name for p in tmp_path.iterdir()) == ["best", "best.2"]
-
-
-def test_a_different_run_does_not_resume_another_runs_checkpoints(tmp_path):
-    work = prepare_work_dir(tmp_path / "w", "aaaa")
-    (work / "checkpoint-4").mkdir()
-    assert prepare_work_dir(tmp_path / "w", "aaaa") == work and (work / "checkpoint-4").exists()
-    prepare_work_dir(tmp_path / "w", "bbbb")
-    assert not (work / "checkpoint-4").exists()
-    assert json.loads((work / "fingerprint.json").read_text()) == {"fingerprint": "bbbb"}
 
 
 def test_only_complete_checkpoints_count(tmp_path):

@@ -70,3 +70,4 @@ def test_excluded_splits_leave_training_and_dev(noisy_train):
     assert {e.split for e in data.train} | {e.split for e in data.dev} == {"gpsr_train"}
     kept = [e for e in noisy_train if e.split == "gpsr_train"]
     assert len(data.train) + len(data.dev) == len(kept)
+

@@ -10,14 +10,15 @@ from safetensors.torch import load_file
 
 from tests.training.test_sft import Scripted, records  # noqa: F401  (records: a fixture)
 from voiceplan.training.callback import STATE_FILE
-from voiceplan.training.checkpoints import prepare_work_dir
+from voiceplan.training.fingerprint import Stamp, open_work_dir
 from voiceplan.training.resume_pack import main, pack, unpack
 from voiceplan.training.sft import TrainSpec, train_adapter
 
 
 def test_a_pack_resumes_on_another_machine(tiny, records, tmp_path):  # noqa: F811
     spec = TrainSpec(max_steps=8, eval_every=4, patience=5, grad_accum=1, learning_rate=1e-3)
-    first = prepare_work_dir(tmp_path / "first", "run-a")
+    run_a, run_b = Stamp.current({"run": "a"}), Stamp.current({"run": "b"})
+    first = open_work_dir(tmp_path / "first", run_a)
     train_adapter(tiny, records, spec, work_dir=first, evaluate=Scripted([0.5, 0.25]), seed=0)
     shutil.rmtree(first / "checkpoint-8")          # as if the sitting ended after the first evaluation
     packed = pack(first, tmp_path / "resume" / "first")
@@ -27,10 +28,10 @@ def test_a_pack_resumes_on_another_machine(tiny, records, tmp_path):  # noqa: F8
     assert weights and all(t.dtype == torch.bfloat16 for t in weights.values())
     assert json.loads((packed.parent / "best.json").read_text())["step"] == 4
 
-    assert unpack(packed.parent, prepare_work_dir(tmp_path / "other", "run-b"), "run-b") is None  # another run
-    fresh = prepare_work_dir(tmp_path / "fresh", "run-a")
-    assert unpack(packed.parent, fresh, "run-a") == fresh / "checkpoint-4"
-    assert unpack(packed.parent, fresh, "run-a") is None     # it has a checkpoint of its own now
+    assert unpack(packed.parent, open_work_dir(tmp_path / "other", run_b), run_b) is None  # another run
+    fresh = open_work_dir(tmp_path / "fresh", run_a)
+    assert unpack(packed.parent, fresh, run_a) == fresh / "checkpoint-4"
+    assert unpack(packed.parent, fresh, run_a) is None     # it has a checkpoint of its own now
     out = train_adapter(tiny, records, spec, work_dir=fresh, evaluate=Scripted([0.25]), seed=0)
     assert out.resumed_from == 4 and out.steps == 8
     assert [entry["step"] for entry in out.curve] == [4, 8]  # the first sitting's evaluation survived

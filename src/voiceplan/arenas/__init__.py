@@ -1,4 +1,4 @@
-"""Arenas: the competition environments (rooms, locations, objects, people) and semantic maps of them."""
-from voiceplan.arenas.model import Arena, load_arena
+"""Arenas: the competition environments (rooms, locations, objects, people) and semantic maps of them.
 
-__all__ = ["Arena", "load_arena"]
+The package imports nothing (importing a submodule runs no other code): import from the submodules.
+"""

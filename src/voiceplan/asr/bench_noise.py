@@ -53,7 +53,8 @@ def sample_commands(arenas: tuple[str | Arena, ...] = ("robocup2024", "gpsr2018"
 def bench_noise(n: int = 3000, seed: int = 0, levels: tuple[float, ...] = SWEEP) -> dict[str, Any]:
     """Commands/s of `NoiseModel.noisy_nbest` at each WER level (after a warm-up that loads the
     lexicon, timed separately as `cold_start_s`), and the realised WER of each level."""
-    from voiceplan.asr.noise import NoiseModel, word_error_rate
+    from voiceplan.asr.noise import NoiseModel
+    from voiceplan.asr.wer import word_error_rate
 
     texts = sample_commands(n=n, seed=seed)
     model = NoiseModel(seed=seed)

@@ -4,7 +4,7 @@ Where the noise simulator (voiceplan.asr.noise) perturbs text, this regime runs 
 chain on a deterministic sample of examples, so the planner can be evaluated on genuine recogniser
 errors. It also measures the recogniser: WER of the first hypothesis against the clean command (after
 normalisation), the oracle WER of the best of the hypotheses, and seconds per command. WER is
-measured exactly as for simulated noise (voiceplan.asr.noise.word_error_rate), so the regimes compare.
+measured exactly as for simulated noise (voiceplan.asr.wer.word_error_rate), so the regimes compare.
 """
 from __future__ import annotations
 
@@ -19,7 +19,7 @@ from typing import Any
 
 from tqdm import tqdm
 
-from voiceplan.asr.noise import noise_summary, word_error_rate
+from voiceplan.asr.wer import noise_summary, word_error_rate
 from voiceplan.asr.recognize import Recognizer, Transcription
 from voiceplan.asr.speech import NoiseKind, speak_to_wav
 from voiceplan.datasets.example import Example

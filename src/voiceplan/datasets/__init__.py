@@ -1,4 +1,4 @@
-"""Dataset records shared by every source (generated commands, ALFRED) and every consumer."""
-from voiceplan.datasets.example import Example
+"""Dataset records shared by every source (generated commands, ALFRED) and every consumer.
 
-__all__ = ["Example"]
+The package imports nothing (importing a submodule runs no other code): import from the submodules.
+"""

@@ -17,7 +17,7 @@ def evaluate_planner(planner: Planner, examples: list[Example], desc: str = "",
     none) and its semantic map, planned through its batch method. Returns the plan records
     (`voiceplan plan` format) and the aggregated metrics (overall, by split, by task type); an output
     the planner reports as not a plan (`invalid`, e.g. "unparseable: ...") is scored invalid."""
-    from voiceplan.sim import aggregate, score
+    from voiceplan.sim.metrics import aggregate, score
 
     records, scores = [], []
     with tqdm(total=len(examples), desc=desc or f"evaluating {planner.name}", disable=not progress,

@@ -9,8 +9,6 @@ words and the reference rules without loading the generators:
 
 The simulator judges plans against these rules, so it keeps its own implementation (`voiceplan.sim.refs`);
 tests/test_reference_matching.py checks that the two agree on a shared table of cases.
-"""
-from voiceplan.language.refs import GENDER_WORDS, person_info_matches, person_matches, refers_to_object
-from voiceplan.language.vocabulary import vocabulary
 
-__all__ = ["GENDER_WORDS", "person_info_matches", "person_matches", "refers_to_object", "vocabulary"]
+The package imports nothing (importing a submodule runs no other code): import from the submodules.
+"""

@@ -145,3 +145,11 @@ def choose_dtype(preference: str = "auto") -> DtypeChoice:
         raise ValueError(f"unknown dtype {preference!r}; use auto, bf16, fp32 or fp16")
     return DtypeChoice(_DTYPES[preference], f"set in the config (dtype: {preference})", cpu_model(),
                        cpu_bf16_flags() if not torch.cuda.is_available() else ())
+
+
+def autocast(dtype: torch.dtype | None, device_type: str | None = None) -> Any:
+    """The one autocast of the project: on for a bf16 compute dtype, a no-op context for None or fp32 (fp32
+    master weights then compute in fp32). `device_type` defaults to CUDA when present, else the CPU."""
+    device_type = device_type or ("cuda" if torch.cuda.is_available() else "cpu")
+    on = dtype is not None and dtype != torch.float32
+    return torch.autocast(device_type=device_type, dtype=dtype if on else torch.bfloat16, enabled=on)

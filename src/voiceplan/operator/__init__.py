@@ -19,9 +19,6 @@ map, so the simulator scores a paraphrase exactly like its source. How they diff
   - spoken fillers ("uh", "um") and restarts ("could you, uh, could you ...", "..., i mean, ...").
 The eval templates make the held-out `operator_*` splits; the training templates, disjoint from them,
 make `operator_train` for augmentation (`build.resay`; stage `make_operator`).
-"""
-from voiceplan.operator.build import normalised_commands, resay
-from voiceplan.operator.paraphrase import Paraphrase, TemplateSet, load_templates, normalise_command, paraphrase
 
-__all__ = ["Paraphrase", "TemplateSet", "load_templates", "normalise_command", "normalised_commands", "paraphrase",
-           "resay"]
+The package imports nothing (importing a submodule runs no other code): import from the submodules.
+"""

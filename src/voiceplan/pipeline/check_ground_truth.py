@@ -13,11 +13,11 @@ from omegaconf import DictConfig
 from voiceplan.io import write_json
 from voiceplan.datasets.splits import dataset_path, load_examples
 from voiceplan.runner.stage import StageError
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def check_split(examples: list) -> dict[str, Any]:
-    from voiceplan.sim import score
+    from voiceplan.sim.metrics import score
 
     failures = []
     for example in examples:

@@ -6,10 +6,11 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from voiceplan.alfred import AlfredSourceError, convert_split, dataset_split, locate_alfred, locate_layouts
+from voiceplan.alfred.convert import convert_split, dataset_split
+from voiceplan.alfred.source import AlfredSourceError, locate_alfred, locate_layouts
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.runner.stage import StageError
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

@@ -23,7 +23,7 @@ from voiceplan.io import write_json, write_jsonl
 from voiceplan.planners.base import Planner
 from voiceplan.reporting.reported import REPORTED, summary
 from voiceplan.runner.stage import StageError
-from voiceplan.tracking import EVALUATION, tracked_run
+from voiceplan.tracking.mlflow_run import EVALUATION, tracked_run
 from voiceplan.tracking.mlflow_run import POINT_PARAMS, provenance
 from voiceplan.tracking.sweep import dvc_sweep_parent
 
@@ -46,7 +46,7 @@ def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig) -> Planne
     """The rule parser has no adaptation; the LLM planner decodes with or without the grammar on the trained
     model (`load_trained`), built as every LLM planner is (pipeline.llm_planning)."""
     if cfg.eval.planner == "rule":
-        from voiceplan.planners.rule import RulePlanner
+        from voiceplan.planners.rule.planner import RulePlanner
 
         return RulePlanner(split_arena(cfg, split))
     if cfg.eval.planner != "llm":

@@ -11,7 +11,7 @@ from voiceplan.commands.generate import generate_split
 from voiceplan.commands.map_check import nearest_in_map_check
 from voiceplan.datasets.example import Example
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def generate_examples(family: str, arena: Arena, size: int, seed: int, split: str,

@@ -7,10 +7,11 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
-from voiceplan.asr.noise import NoiseModel, noise_summary
+from voiceplan.asr.noise import NoiseModel
+from voiceplan.asr.wer import noise_summary
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.datasets.splits import dataset_path, load_examples, noisy_path
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

@@ -14,11 +14,12 @@ from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.arenas.model import load_arena
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.operator import load_templates, normalised_commands, resay
+from voiceplan.operator.build import normalised_commands, resay
+from voiceplan.operator.paraphrase import load_templates
 from voiceplan.datasets.splits import dataset_path, load_examples
 from voiceplan.pipeline.generate_commands import generate_examples
 from voiceplan.runner.stage import StageError
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

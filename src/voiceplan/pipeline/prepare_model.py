@@ -16,7 +16,7 @@ from omegaconf import DictConfig, OmegaConf
 from voiceplan.io import atomic_dir
 from voiceplan.llm.models import MANIFEST, ModelUnavailable, build_checkpoint, check_available, source_kind
 from voiceplan.runner.stage import StageError
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

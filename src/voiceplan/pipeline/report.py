@@ -14,7 +14,7 @@ from voiceplan.reporting.paper import comparisons, load_paper
 from voiceplan.reporting.paper_figures import ablation, generalization, wer_sweep
 from voiceplan.reporting.planner_tables import write_operator_table, write_planner_report
 from voiceplan.reporting.results import write_results
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def build(cfg: DictConfig) -> dict[str, Any]:

@@ -9,7 +9,7 @@ from omegaconf import DictConfig, OmegaConf
 from voiceplan.io import write_json, write_jsonl
 from voiceplan.datasets.splits import dataset_path, load_examples
 from voiceplan.runner.stage import StageError
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

@@ -9,7 +9,7 @@ from omegaconf import DictConfig
 from voiceplan.io import read_json, write_json
 from voiceplan.reporting.figures import bar_chart
 from voiceplan.reporting.tables import markdown_table, write_markdown
-from voiceplan.tracking import tracked_run
+from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:

@@ -1,4 +1,5 @@
-"""Planners: text (or ASR hypotheses) plus the robot's semantic map -> a plan."""
-from voiceplan.planners.base import Planner, PlanResult, get_planner
+"""Planners: text (or ASR hypotheses) plus the robot's semantic map -> a plan.
 
-__all__ = ["PlanResult", "Planner", "get_planner"]
+The package imports nothing: what every planner offers is voiceplan.planners.base, the planners by name
+voiceplan.planners.registry (importing that loads every planner), the planners themselves rule/ and llm.
+"""

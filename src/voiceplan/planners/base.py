@@ -1,7 +1,6 @@
 """What every planner offers, so evaluation and the CLI treat the rule parser and the LLM alike."""
 from __future__ import annotations
 
-import importlib
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Protocol
@@ -58,17 +57,3 @@ def plan_many(planner: Planner, items: Sequence[tuple[list[str], Mapping[str, An
     """`planner.plan_batch` where the planner has one, else one `plan` per item."""
     batch = getattr(planner, "plan_batch", None)
     return batch(items) if callable(batch) else plan_each(planner, items)
-
-
-# planner name -> "module:factory"; a factory takes (arena, **options)
-PLANNERS: dict[str, str] = {
-    "rule": "voiceplan.planners.rule:RulePlanner",
-    "llm": "voiceplan.planners.llm:llm_planner",
-}
-
-
-def get_planner(name: str, arena: Arena, **options: Any) -> Planner:
-    if name not in PLANNERS:
-        raise ValueError(f"unknown planner {name!r}; known: {', '.join(sorted(PLANNERS))}")
-    module, factory = PLANNERS[name].split(":")
-    return getattr(importlib.import_module(module), factory)(arena, **options)

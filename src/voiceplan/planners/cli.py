@@ -11,7 +11,8 @@ from voiceplan.arenas.model import load_arena
 from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.io import STDIO, output_target, remove_stale_temps_of
 from voiceplan.limits import Limits, default_limits, positive_int, truncate
-from voiceplan.planners.base import PLANNERS, PlanResult, get_planner
+from voiceplan.planners.base import PlanResult
+from voiceplan.planners.registry import PLANNERS, get_planner
 from voiceplan.planners.batch import read_lines, write_plans
 from voiceplan.planners.request import refusal
 

@@ -11,7 +11,7 @@ import time
 from collections.abc import Sequence
 from typing import Any
 
-from voiceplan.arenas import Arena, load_arena
+from voiceplan.arenas.model import Arena, load_arena
 from voiceplan.datasets.example import Example
 from voiceplan.plans.schema import actions
 from voiceplan.sim.executor import Executor

@@ -1,4 +1,4 @@
-"""Experiment tracking: every stage run is an MLflow run; evaluation points are nested runs of one experiment."""
-from voiceplan.tracking.mlflow_run import EVALUATION, tracked_point, tracked_run
+"""Experiment tracking: every stage run is an MLflow run; evaluation points are nested runs of one experiment.
 
-__all__ = ["EVALUATION", "tracked_point", "tracked_run"]
+The package imports nothing (importing a submodule runs no other code): import from the submodules.
+"""

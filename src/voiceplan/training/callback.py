@@ -49,7 +49,7 @@ class DevEvaluator:
 
         import torch
 
-        from voiceplan.evaluation import evaluate_planner
+        from voiceplan.evaluation.run import evaluate_planner
 
         was_training = model.training
         model.eval()

@@ -3,23 +3,19 @@
 The trainer's checkpoints (adapter, optimizer, scheduler, RNG, trainer state, the early-stopping state) live
 in a work directory *outside* the stage's DVC outputs (`train.work_dir`, default `checkpoints/`): DVC deletes
 a stage's `outs` before running it, which would throw away what a killed run left to resume from. The work
-directory is stamped with a fingerprint of everything that shapes training (params, model, prompt, data);
-a run whose fingerprint differs starts afresh instead of resuming someone else's optimizer.
+directory is stamped with what makes the run (voiceplan.training.fingerprint: settings, data, code), so a
+run is never resumed from, or republished as, another run's checkpoints.
 """
 from __future__ import annotations
 
 import hashlib
-import json
 import os
 import re
 import shutil
 import tempfile
-from collections.abc import Callable, Mapping
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
-
-FINGERPRINT_FILE = "fingerprint.json"
-
 
 def publish_dir(target: str | Path, write: Callable[[Path], Any]) -> Path:
     """Fill a fresh temporary directory with `write(tmp)`, then swap it in for `target`.
@@ -70,30 +66,6 @@ def file_digest(path: str | Path) -> str:
         for block in iter(lambda: fh.read(1 << 20), b""):
             digest.update(block)
     return digest.hexdigest()
-
-
-def fingerprint(settings: Mapping[str, Any]) -> str:
-    """A stable hash of the settings that shape a training run (JSON, keys sorted)."""
-    return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()[:16]
-
-
-def prepare_work_dir(work_dir: str | Path, stamp: str) -> Path:
-    """The work directory for a run stamped `stamp`; another run's leftovers are removed first."""
-    work_dir = Path(work_dir)
-    marker = work_dir / FINGERPRINT_FILE
-    if work_dir.exists():
-        try:
-            same = json.loads(marker.read_text(encoding="utf-8"))["fingerprint"] == stamp
-        except (OSError, ValueError, KeyError):
-            same = False
-        if not same:
-            shutil.rmtree(work_dir)
-    work_dir.mkdir(parents=True, exist_ok=True)
-    if not marker.exists():
-        from voiceplan.io import write_json
-
-        write_json(marker, {"fingerprint": stamp})
-    return work_dir
 
 
 def last_checkpoint(work_dir: str | Path, state_file: str) -> Path | None:

@@ -77,6 +77,8 @@ def completion_loss(model: Any, inputs: dict[str, Any], *, autocast_dtype: Any =
     import torch
     import torch.nn.functional as F
 
+    from voiceplan.llm.numerics import autocast
+
     hf_model = model.get_base_model() if hasattr(model, "get_base_model") else model
     body, head = hf_model.base_model, hf_model.get_output_embeddings()
     labels = inputs["labels"]
@@ -84,8 +86,7 @@ def completion_loss(model: Any, inputs: dict[str, Any], *, autocast_dtype: Any =
     prefix = shared_prefix_length(inputs["input_ids"], labels, inputs.get("attention_mask")) if share_prefix else 0
     if prefix < min_prefix:
         prefix = 0
-    with torch.autocast(device_type=device_type, dtype=autocast_dtype or torch.float32,
-                        enabled=autocast_dtype is not None):
+    with autocast(autocast_dtype, device_type):
         hidden, start = _hidden_states(body, inputs, prefix)
         targets = labels[:, start + 1:]
         scored = targets != IGNORE

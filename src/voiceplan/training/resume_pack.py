@@ -17,14 +17,14 @@ weights rounded to bf16; a resume from the work dir itself is exact.
 from __future__ import annotations
 
 import argparse
-import json
 import logging
 import shutil
 import sys
 from pathlib import Path
 
 from voiceplan.training.callback import STATE_FILE
-from voiceplan.training.checkpoints import FINGERPRINT_FILE, copy_dir_atomic, last_checkpoint, publish_dir
+from voiceplan.training.checkpoints import copy_dir_atomic, last_checkpoint, publish_dir
+from voiceplan.training.fingerprint import FINGERPRINT_FILE, CodeChanged, Stamp
 
 log = logging.getLogger(__name__)
 
@@ -43,20 +43,12 @@ def _bf16_copy(source: Path, target: Path) -> None:
     save_file(tensors, str(target), metadata={"format": "pt"})
 
 
-def _fingerprint(folder: Path) -> str | None:
-    try:
-        return str(json.loads((folder / FINGERPRINT_FILE).read_text(encoding="utf-8"))["fingerprint"])
-    except (OSError, ValueError, KeyError):
-        return None
-
-
 def pack(work_dir: str | Path, pack_dir: str | Path) -> Path | None:
     """Write the pack of the newest complete checkpoint in `work_dir` to `pack_dir` (replacing an older
     pack atomically); None when there is no complete checkpoint yet."""
     work_dir, pack_dir = Path(work_dir), Path(pack_dir)
     checkpoint = last_checkpoint(work_dir, STATE_FILE)
-    stamp = _fingerprint(work_dir)
-    if checkpoint is None or stamp is None:
+    if checkpoint is None or Stamp.read(work_dir) is None:
         return None
     staging = pack_dir.parent / f".{pack_dir.name}.staging"
     shutil.rmtree(staging, ignore_errors=True)
@@ -81,22 +73,27 @@ def pack(work_dir: str | Path, pack_dir: str | Path) -> Path | None:
     return pack_dir / checkpoint.name
 
 
-def unpack(pack_dir: str | Path, work_dir: str | Path, stamp: str) -> Path | None:
-    """Seed `work_dir` (already prepared for fingerprint `stamp`) from the pack when the work dir has no
-    complete checkpoint of its own and the pack is of the same run; returns the checkpoint it made."""
+def unpack(pack_dir: str | Path, work_dir: str | Path, stamp: Stamp) -> Path | None:
+    """Seed `work_dir` (already opened for the run `stamp`) from the pack when the work dir has no complete
+    checkpoint of its own and the pack is of the same run; returns the checkpoint it made. A pack of the same
+    settings made by other code raises CodeChanged (voiceplan.training.fingerprint)."""
     pack_dir, work_dir = Path(pack_dir), Path(work_dir)
     if not pack_dir.is_dir() or last_checkpoint(work_dir, STATE_FILE) is not None:
         return None
-    if _fingerprint(pack_dir) != stamp:
+    found = Stamp.read(pack_dir)
+    if found is None or found.settings != stamp.settings:
         log.warning("resume pack %s is of another run (fingerprint %s, this run %s): not used",
-                    pack_dir, _fingerprint(pack_dir), stamp)
+                    pack_dir, found.settings if found else None, stamp.settings)
         return None
+    if found.code != stamp.code:
+        raise CodeChanged(pack_dir, found, stamp)
     packed = last_checkpoint(pack_dir, STATE_FILE)
     if packed is None:
         return None
     if (pack_dir / BEST / WEIGHTS).is_file() and (pack_dir / f"{BEST}.json").is_file():
         publish_dir(work_dir / BEST, lambda tmp: shutil.copytree(pack_dir / BEST, tmp, dirs_exist_ok=True))
         shutil.copy2(pack_dir / f"{BEST}.json", work_dir / f"{BEST}.json")
+    found.write(work_dir)                       # the stamp travels with its acceptances
     target = copy_dir_atomic(packed, work_dir / packed.name)   # last: its presence makes the resume
     log.info("resuming from the committed pack %s (step %s)", packed, packed.name.removeprefix("checkpoint-"))
     return target

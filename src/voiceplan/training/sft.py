@@ -158,10 +158,11 @@ def resume_state(work_dir: Path, best_dir: Path) -> tuple[Path | None, EarlyStop
 
 
 def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: TrainSpec, *, work_dir: str | Path,
-                  evaluate: Any, seed: int, log_metrics: Any = None) -> TrainOutcome:
+                  evaluate: Any, seed: int, compute_dtype: Any = None, log_metrics: Any = None) -> TrainOutcome:
     """Fine-tune a LoRA adapter on `loaded.model`; resumes from the newest complete checkpoint in `work_dir`.
 
-    `evaluate(model) -> {"action_success", ...}` scores the dev slice (callback.DevEvaluator).
+    `evaluate(model) -> {"action_success", ...}` scores the dev slice (callback.DevEvaluator);
+    `compute_dtype`: torch.bfloat16 for a bf16 autocast, None for fp32 (chosen by training.run, once).
     """
     import torch
     from datasets import Dataset
@@ -170,10 +171,8 @@ def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: Train
 
     work_dir = Path(work_dir)
     best_dir = work_dir / "best"
-    if spec.threads:
-        torch.set_num_threads(int(spec.threads))
     cuda = torch.cuda.is_available()
-    bf16 = loaded.dtype == torch.bfloat16
+    bf16 = compute_dtype == torch.bfloat16
     four_bit = bool(getattr(loaded.model, "is_loaded_in_4bit", False))
     checkpoint, state = resume_state(work_dir, best_dir)
     budget_s = spec.budget_minutes * 60 if spec.budget_minutes else None
@@ -196,7 +195,7 @@ def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: Train
     groups = [r.get("group", "") for r in records] if spec.share_prefix else None
     trainer = completion_loss_trainer()(
         model=loaded.model,
-        autocast_dtype=torch.bfloat16 if bf16 else None,
+        autocast_dtype=compute_dtype if bf16 else None,
         prefix_groups=groups,
         batch_seed=seed,
         args=sft_config(spec, work_dir=work_dir, bf16=bf16, cuda=cuda, four_bit=four_bit, seed=seed),

@@ -8,8 +8,6 @@
     planner       (planner.py)        RulePlanner: the first reading of the likeliest hypothesis that has a plan
 
 It reads our command language (`voiceplan.language`: the words of vocabulary.yaml and the reference
-rules) and the arena, never the generators (`voiceplan.commands`) nor the simulator.
+rules) and the arena, never the generators (`voiceplan.commands`) nor the simulator. The package imports
+nothing: `from voiceplan.planners.rule.planner import RulePlanner`.
 """
-from voiceplan.planners.rule.planner import RulePlanner
-
-__all__ = ["RulePlanner"]
