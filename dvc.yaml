@@ -54,6 +54,17 @@ plots:
   - reports/figures/train_curve.png
 
 
+artifacts:
+  # the default trained adapter (stage train's output), as DVC's model registry knows it: `dvc artifacts get`
+  # fetches it by name; MLflow registers the same weights as `voiceplan-smollm2-135m-lora` (tracking.models)
+  voiceplan-smollm2-135m-lora:
+    path: models/smollm2-135m-lora
+    type: model
+    desc: >-
+      LoRA adapter (r 16, all linear projections) of SmolLM2-135M-Instruct that turns a robot's voice-command
+      hypotheses and semantic map into an action plan; trained by stage train (docs/training.md), its record
+      in training.json
+    labels: [llm, lora, task-planning, robocup-at-home]
 
 stages:
   generate_commands:
@@ -658,6 +669,7 @@ stages:
       - src/voiceplan/sim/vocabulary.yaml
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/models.py
       - src/voiceplan/training/__init__.py
       - src/voiceplan/training/batching.py
       - src/voiceplan/training/callback.py

@@ -71,3 +71,30 @@ def test_excluded_splits_leave_training_and_dev(noisy_train):
     kept = [e for e in noisy_train if e.split == "gpsr_train"]
     assert len(data.train) + len(data.dev) == len(kept)
 
+
+def test_the_full_profiles_dev_slice_holds_every_training_split_and_catastrophic_examples(noisy_train, root):
+    """issue 19: at least 100 dev commands, from every training split (ALFRED and the operator paraphrases
+    included), with catastrophic copies, so early stopping watches a signal, not noise."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(root / "conf"), version_base=None):
+        cfg = compose("config", overrides=["profile=full"])
+    GlobalHydra.instance().clear()
+    splits = list(cfg.noise.train_splits) + list(cfg.noise.augment_splits)
+    assert {"gpsr_train", "egpsr_train", "alfred_train", "operator_train"} <= set(splits)
+    plain = [e for e in noisy_train if not e.id.endswith("#catastrophic")]
+    garbled = next(e for e in noisy_train if e.id.endswith("#catastrophic"))
+    examples = []
+    for split in splits:                         # 60 commands a split, every third with a catastrophic copy
+        for i in range(60):
+            source = plain[i % len(plain)]
+            examples.append(source.model_copy(update={"id": f"{split}-{i}", "split": split}))
+            if i % 3 == 0:
+                examples.append(garbled.model_copy(update={"id": f"{split}-{i}#catastrophic", "split": split}))
+    data = split_training_data(examples, dev_per_split=int(cfg.train.dev.per_split), seed=int(cfg.train.dev.seed),
+                               clean_copies=bool(cfg.train.clean_copies))
+    assert data.summary["dev_commands"] >= 100
+    assert set(data.summary["dev_by_split"]) == set(splits)
+    assert data.summary["dev_catastrophic"] > 0

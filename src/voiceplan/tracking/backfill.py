@@ -76,10 +76,44 @@ def backfill(root: Path | None = None, uri: str | None = None) -> list[str]:
     return logged
 
 
+def register_shipped_adapter(root: Path | None = None, uri: str | None = None) -> str | None:
+    """Register the committed adapter (`train.out_dir`) when no model version carries its weights (a fresh
+    clone evaluates it without training), and tag its version with the evaluation points of the trained
+    default adaptation; returns the version (None: no adapter)."""
+    import mlflow
+    from omegaconf import OmegaConf
+
+    from voiceplan.tracking.models import WEIGHTS, find_version, register_adapter, registered_name, tag_evaluation
+    from voiceplan.tracking.models import weights_digest
+
+    root = root or project_root()
+    params = OmegaConf.load(root / "params.yaml")
+    adapter = root / str(params.train.out_dir)
+    if not (adapter / WEIGHTS).is_file():
+        return None
+    name = registered_name(str(params.model.name))
+    use_experiment(experiment_name("train"), uri)
+    if find_version(mlflow.tracking.MlflowClient(), name, weights_digest(adapter)) is None:
+        record_file = adapter / "training.json"
+        record = json.loads(record_file.read_text(encoding="utf-8")) if record_file.is_file() else {}
+        tags = {**provenance(), "stage": "train", "dvc_stage": "train", "backfilled": "true"}
+        with mlflow.start_run(run_name="train (shipped adapter)", tags=tags):
+            register_adapter(adapter, record, name=name, tags={"registered_by": "backfill"})
+    points = {}
+    for path in sorted((root / str(params.eval.out_dir) / f"llm-{params.adaptation.name}").glob("*.json")):
+        data = json.loads(path.read_text(encoding="utf-8"))
+        if isinstance(data, dict):
+            points[path.stem] = data
+    return tag_evaluation(name, adapter, points)
+
+
 def main() -> None:
     names = backfill()
     print(f"backfilled {len(names)} stage run(s) from committed metrics"
           + (f": {', '.join(names)}" if names else " (every stage already logged for this revision)"))
+    version = register_shipped_adapter()
+    if version is not None:
+        print(f"the shipped adapter is model version {version} (MLflow Models view)")
 
 
 if __name__ == "__main__":
