@@ -995,6 +995,7 @@ train:
   dtype: auto
   threads: null
   eval_every: 25
+  save_every: null
   patience: 4
   min_delta: 0.0
   max_epochs: 50

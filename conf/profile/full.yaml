@@ -19,6 +19,7 @@ train:
   lr_scheduler: constant_with_warmup
   warmup_steps: 10
   eval_every: 100           # 800 examples between dev evaluations
+  save_every: 25            # and a checkpoint every 25 steps (about 15 minutes): a sitting that ends loses less
   patience: 5
   clean_copies: true        # also each clean command as one hypothesis, as plan_eval's clean splits look
   dev:

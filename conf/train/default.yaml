@@ -17,7 +17,9 @@ gradient_checkpointing: auto   # auto: on with CUDA, off on CPU (it does not pay
 dtype: auto                    # training autocast dtype (voiceplan.llm.models.pick_dtype): bf16 where supported, else fp32
 threads: null                  # torch threads; null: torch's default
 # early stopping (voiceplan.training.callback)
-eval_every: 50                 # optimizer steps between dev evaluations (and checkpoints)
+eval_every: 50                 # optimizer steps between dev evaluations (each one also a checkpoint)
+save_every: null               # steps between checkpoints besides those (null: only at evaluations); where or how
+                               # often a run can stop, not what it learns: not in the run's stamp
 patience: 5                    # evaluations without gain before stopping
 min_delta: 0.0
 max_epochs: 50

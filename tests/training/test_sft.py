@@ -100,3 +100,22 @@ def test_dev_evaluator_plans_with_the_llm_planner_and_scores(tiny, noisy_train, 
     assert tiny.model.training                       # back in training mode afterwards
     evaluate(tiny.model)
     assert built == ["seen", "seen"]                 # rebuilt each time: the prefix KV cache goes stale in training
+
+
+def test_checkpoints_between_evaluations_resume_the_same_run(tiny, records, tmp_path):
+    """`save_every` < `eval_every`: a sitting that ends between evaluations loses less, and the resumed run
+    is the same run (curve, best step, step count) as one trained without a stop."""
+    import shutil
+
+    spec = TrainSpec(max_steps=8, eval_every=4, save_every=2, patience=5, grad_accum=1, learning_rate=1e-3,
+                     save_total_limit=3)
+    whole = train_adapter(tiny, records, spec, work_dir=tmp_path / "whole", evaluate=Scripted([0.1, 0.2]), seed=0)
+    work = tmp_path / "stopped"
+    train_adapter(tiny, records, spec, work_dir=work, evaluate=Scripted([0.1, 0.2]), seed=0)
+    assert (work / "checkpoint-6" / STATE_FILE).exists()      # saved between the evaluations at 4 and 8
+    shutil.rmtree(work / "checkpoint-8")                      # as if the sitting ended at step 7
+    resumed = train_adapter(tiny, records, spec, work_dir=work, evaluate=Scripted([0.2]), seed=0)
+    assert resumed.resumed_from == 6 and resumed.steps == 8
+    assert [e["step"] for e in resumed.curve] == [e["step"] for e in whole.curve] == [4, 8]
+    assert resumed.best_step == whole.best_step == 8
+    assert [e["loss"] for e in resumed.losses] == pytest.approx([e["loss"] for e in whole.losses])

@@ -43,6 +43,7 @@ class TrainSpec:
     dtype: str = "auto"
     threads: int | None = None
     eval_every: int = 50
+    save_every: int | None = None  # checkpoints between evaluations too (a session can stop with less lost)
     patience: int = 5
     min_delta: float = 0.0
     max_epochs: float = 50.0
@@ -117,7 +118,7 @@ def sft_config(spec: TrainSpec, *, work_dir: Path, bf16: bool, cuda: bool, four_
         max_length=None,               # over-long records are dropped before, never truncated (the plan is at the end)
         logging_steps=1,
         save_strategy="steps",
-        save_steps=spec.eval_every,
+        save_steps=spec.save_every or spec.eval_every,
         save_total_limit=spec.save_total_limit,
         eval_strategy="no",            # the callback evaluates: planning + simulation, not a loss
         report_to="none",              # MLflow logging is ours (nested under the stage's run)
