@@ -1081,6 +1081,7 @@ stages:
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/curves.py
       - src/voiceplan/reporting/figures.py
+      - src/voiceplan/reporting/intervals.py
       - src/voiceplan/reporting/measured.py
       - src/voiceplan/reporting/paper.py
       - src/voiceplan/reporting/paper_figures.py

@@ -83,7 +83,7 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
     assert ours["sr_rule_clean"].ours == 1.0 and ours["sr_rule_clean"].n == [20, 20]
     assert ours["sr_rule_wer_03"].ours == pytest.approx(0.12)
     saved = json.loads((first / "metrics" / "paper_comparison.json").read_text())
-    assert saved["sr_rule_clean"] == {"paper": 1.0, "ours": 1.0, "n": 40}
+    assert saved["sr_rule_clean"] == {"paper": 1.0, "ours": 1.0, "n": 40, "ci95": [0.9124, 1.0], "verdict": "reproduced"}
     text = (first / "results.md").read_text()
     baseline = (first / "tables" / "baseline.md").read_text()
     assert baseline.startswith("# Rule-based baseline\n") and "## gpsr2024_seen under simulated ASR errors" in baseline
@@ -101,14 +101,16 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
         assert ours["sr_llm_wer_03"].ours == pytest.approx(0.5)
         assert ours["sr_or_empty_min"].ours == 1.0
         assert "The LLM rows are not yet produced" not in text
-        assert "| llm operator_gpsr2018 | 24 | 0.375 |" in text and "| rule operator_gpsr2018 | 317 | 0.114 |" in text
+        assert "| llm operator_gpsr2018 | 24 | 0.375 [0.21, 0.57] |" in text
+        assert "| rule operator_gpsr2018 | 317 | 0.114 [0.08, 0.15] |" in text
         rows = json.loads((first / "plots" / "fig5_ablation.json").read_text())
         assert [r["adaptation"] for r in rows] == ["gcd", "lora_gcd", "rule-based"]
         wer_rows = json.loads((first / "plots" / "fig4_wer.json").read_text())
         spoken = [r for r in wer_rows if r.get("spoken")]
         assert {(r["planner"], r["split"], r["n"], r["sr"]) for r in spoken} >= {("llm", "gpsr2024_seen", 10, 0.4)}
         assert all(r["wer"] == 0.09 for r in spoken)       # drawn at the recogniser's measured WER
-        assert "| llm gpsr2024_seen spoken (measured WER 0.090) | 10 | 0.400 |" in text
+        assert all(r["sr_ci95"][0] <= r["sr"] <= r["sr_ci95"][1] for r in wer_rows)   # the error bars
+        assert "| llm gpsr2024_seen spoken (measured WER 0.090) | 10 | 0.400 [0.17, 0.69] |" in text
         operator = (first / "tables" / "operator.md").read_text()
         assert operator.startswith("# Planners on the held-out operator commands\n")
         assert "| operator_gpsr2018 | 317 | 0.114 |" in operator and "| operator_gpsr2018 | 24 | 0.375 |" in operator

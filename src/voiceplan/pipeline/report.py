@@ -45,7 +45,9 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     compared = comparisons(measured, paper)
     # ours beside the paper's as a metrics file (`dvc metrics show`, MLflow backfill); None: not produced yet
     write_json(reports / "metrics" / "paper_comparison.json",
-               {c.name: {"paper": c.paper, "ours": c.ours, "n": sum(c.n)} for c in compared})
+               {c.name: {"paper": c.paper, "ours": c.ours, "n": sum(c.n),
+                         "ci95": [round(c.interval.low, 4), round(c.interval.high, 4)] if c.interval else None,
+                         "verdict": c.verdict} for c in compared})
     results = write_results(reports / "results.md", compared, measured, {k: rows for k, (_, rows) in drawn.items()},
                             model=model, profile=profile, paper_model=paper["model"],
                             figure_paths={k: png for k, (png, _) in drawn.items()},

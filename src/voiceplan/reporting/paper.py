@@ -7,6 +7,7 @@ from typing import Any
 
 import yaml
 
+from voiceplan.reporting.intervals import Interval, difference, verdict, wilson
 from voiceplan.reporting.measured import Measured
 
 PAPER_RESULTS = Path(__file__).with_name("paper_results.yaml")
@@ -27,6 +28,8 @@ class Comparison:
     n: list[int]                # sample sizes behind ours (one per split)
     missing: str | None = None  # what is missing when ours is None
     unit: str = "%"             # "%" (a rate) or "points" (a difference of rates)
+    interval: Interval | None = None   # our 95 % interval (Wilson; Newcombe for a drop)
+    verdict: str | None = None         # reproduced / reproduced (ours higher) / not reproduced
 
 
 def _split_values(spec: dict[str, Any], measured: Measured) -> tuple[list[float], list[int], str | None]:
@@ -55,18 +58,24 @@ def compare(claim_name: str, claim: dict[str, Any], measured: Measured) -> Compa
     spec = claim["ours"]
     values, sizes, missing = _split_values(spec, measured)
     ours: float | None = None
+    interval: Interval | None = None
     if not missing:
         reduce = spec.get("reduce", "mean")
         if reduce == "mean":
             ours = sum(values) / len(values)
+            interval = wilson(ours, sum(sizes))          # the splits' commands taken together
         elif reduce == "drop":
             ours = values[0] - values[1]
+            interval = difference(values[0], sizes[0], values[1], sizes[1])
         elif reduce == "min":
             ours = min(values)
+            interval = wilson(ours, min(sizes))
         else:
             raise ValueError(f"paper_results.yaml: claim {claim_name}: unknown reduce {reduce!r}")
-    return Comparison(claim_name, claim["label"], float(claim["value"]), bool(claim.get("approx")), claim["cite"],
-                      ours, sizes, missing, claim.get("unit", "%"))
+    paper = float(claim["value"])
+    return Comparison(claim_name, claim["label"], paper, bool(claim.get("approx")), claim["cite"],
+                      ours, sizes, missing, claim.get("unit", "%"), interval,
+                      verdict(paper, interval, claim.get("direction", "higher")) if interval else None)
 
 
 def comparisons(measured: Measured, paper: dict[str, Any] | None = None) -> list[Comparison]:

@@ -11,6 +11,9 @@
 #            reports/metrics/eval/llm-<adaptation>/<split>-clean.json) | rule (rule-none/<split>-clean.json)
 #            | eval (reports/metrics/eval/<planner>-<adaptation>/<split>-wer_<level>.json)
 #   reduce:  mean (over `splits`) | drop (splits[0] - splits[1]) | min (over splits and every WER level)
+# How the verdict reads our 95 % interval (voiceplan.reporting.intervals.verdict), `direction`:
+#   higher (default): reproduced when the paper's value is inside our interval or below it (we do better);
+#   equal: only inside counts (a drop, "near zero", "fails": being far off either way is not the paper's result)
 paper: "Large Language Model-Based Robot Task Planning from Voice Command Transcriptions"
 model: Phi-3-mini-4k-instruct (LoRA + GCD)
 claims:
@@ -31,6 +34,7 @@ claims:
     value: 0.075
     unit: points
     approx: false
+    direction: equal
     cite: "Sec. VI.B, Fig. 3: 'a drop of 7.5% for the RoboCup 2024 dataset'"
     ours: {source: llm, metric: sr, reduce: drop, splits: [gpsr2024_seen, gpsr2024_unseen]}
   drop_unseen_alfred:
@@ -38,6 +42,7 @@ claims:
     value: 0.015
     unit: points
     approx: false
+    direction: equal
     cite: "Sec. VI.B, Fig. 3: 'only a 1.5% drop in success rate on the ALFRED dataset'"
     ours: {source: llm, metric: sr, reduce: drop, splits: [alfred_valid_seen, alfred_valid_unseen]}
   sr_llm_wer_03:
@@ -58,6 +63,7 @@ claims:
     label: SR of the rule-based approach as WER increases (the paper gives no level; ours at WER 0.3)
     value: 0.10
     approx: true
+    direction: equal
     cite: "Sec. VI.C, Fig. 4: 'quickly drops to 10% as WER increases'"
     ours: {source: eval, planner: rule, adaptation: none, wer: 0.3, metric: sr, reduce: mean,
            splits: [gpsr2024_seen, gpsr2024_unseen]}
@@ -73,6 +79,7 @@ claims:
     label: SR of the untrained model, with or without GCD (near zero)
     value: 0.0
     approx: true
+    direction: equal
     cite: "Sec. VI.D, Fig. 5: 'success rates drop to near zero with the original model, regardless of GCD'"
     ours: {source: eval, planner: llm, adaptation: gcd, wer: 0.0, metric: sr, reduce: mean,
            splits: [gpsr2024_seen, gpsr2024_unseen]}
@@ -80,6 +87,7 @@ claims:
     label: unparseable-plan rate with no adaptation (no JSON plans at all)
     value: 1.0
     approx: false
+    direction: equal
     cite: "Fig. 5 caption: 'Bars for \"no adaptation\" are not shown, as this setup failed to generate JSON plans.'"
     ours: {source: eval, planner: llm, adaptation: none, wer: 0.0, metric: invalid, reduce: mean,
            splits: [gpsr2024_seen, gpsr2024_unseen]}

@@ -9,6 +9,7 @@ from pathlib import Path
 from typing import Any
 
 from voiceplan.io import write_text
+from voiceplan.reporting.intervals import wilson
 from voiceplan.reporting.measured import Measured
 from voiceplan.reporting.paper import Comparison
 from voiceplan.reporting.tables import markdown_table
@@ -45,12 +46,29 @@ def _sources(files: Sequence[str]) -> str:
 
 
 def _comparison_table(rows: Sequence[Comparison]) -> str:
-    lines = ["| result | paper | ours | n (per split) | paper's statement |", "|---|---|---|---|---|"]
+    lines = ["| result | paper | ours [95 % interval] | n (per split) | verdict | paper's statement |",
+             "|---|---|---|---|---|---|"]
     for c in rows:
         paper = ("≈ " if c.approx else "") + _pct(c.paper, c.unit)
-        ours = _pct(c.ours, c.unit) if c.ours is not None else f"not yet produced (needs {c.missing})"
-        lines.append(f"| {c.label} | {paper} | {ours} | {' / '.join(map(str, c.n)) or '-'} | {c.cite} |")
+        if c.ours is None:
+            ours, verdict = f"not yet produced (needs {c.missing})", "-"
+        else:
+            ours = _pct(c.ours, c.unit) + (f" {c.interval.text(100, 1)}" if c.interval else "")
+            verdict = c.verdict or "-"
+        lines.append(f"| {c.label} | {paper} | {ours} | {' / '.join(map(str, c.n)) or '-'} | {verdict} | {c.cite} |")
     return "\n".join(lines) + "\n"
+
+
+def with_intervals(rows: Mapping[str, Mapping[str, Any]], rates: Sequence[str]) -> dict[str, dict[str, Any]]:
+    """Each rate cell as `0.250 [0.07, 0.59]`: the value and its 95 % Wilson interval on the row's n."""
+    out: dict[str, dict[str, Any]] = {}
+    for name, row in rows.items():
+        cells = dict(row)
+        for rate in rates:
+            if isinstance(row.get(rate), (int, float)) and row.get("n"):
+                cells[rate] = f"{float(row[rate]):.3f} {wilson(float(row[rate]), int(row['n'])).text()}"
+        out[name] = cells
+    return out
 
 
 def write_results(path: str | Path, comparisons: Sequence[Comparison], measured: Measured,
@@ -76,7 +94,10 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
         parts.append("- **The LLM rows are not yet produced**: `reports/metrics/eval/llm-*` (stages "
                      "`evaluate_untrained`, `evaluate_trained*`) do not exist yet; the figures show the rule-based "
                      "baseline only.")
-    parts += ["\n## The paper's stated results\n", _comparison_table(comparisons)]
+    parts += ["\n## The paper's stated results\n",
+              "Each rate carries its 95 % Wilson interval (a drop: Newcombe's interval of a difference); a claim is "
+              "reproduced when the paper's value lies inside our interval or, where higher is better, below it "
+              "(`voiceplan.reporting.intervals`).\n", _comparison_table(comparisons)]
     columns = {"fig3": ["n", "sr", "gc", "ec"], "fig4": ["n", "sr", "ec", "empty", "sr_or_empty"],
                "fig5": ["n", "sr", "ec", "invalid"]}
     titles = {"fig3": "Fig. 3: seen vs unseen", "fig4": "Fig. 4: under simulated ASR errors",
@@ -88,12 +109,13 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
     operator = measured.by_planner(operator_splits)
     if operator:
         parts.append("\n## Commands as people say them (held-out operator splits, `reports/metrics/eval/*/operator_*`)\n")
-        parts.append(markdown_table({f"{planner} {split}": m for planner, by_split in operator.items()
-                                     for split, m in by_split.items()},
-                                    ["n", "sr", "action_success", "empty", "sr_or_empty"], first="planner, split"))
+        columns_op = ["n", "sr", "action_success", "empty", "sr_or_empty"]
+        parts.append(markdown_table(with_intervals({f"{planner} {split}": m for planner, by_split in operator.items()
+                                                    for split, m in by_split.items()}, columns_op[1:]),
+                                    columns_op, first="planner, split"))
     for name, rows in figures.items():
         parts.append(f"\n## {titles[name]} (`{figure_paths[name].name}`)\n")
-        parts.append(markdown_table({keys[name](r): r for r in rows}, columns[name], first="point")
-                     if rows else "No results yet.\n")
+        parts.append(markdown_table(with_intervals({keys[name](r): r for r in rows}, columns[name][1:]), columns[name],
+                                    first="point") if rows else "No results yet.\n")
     write_text(path, "\n".join(parts) + "\n")
     return Path(path)
