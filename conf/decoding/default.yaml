@@ -1,4 +1,4 @@
-# How the LLM planner decodes (voiceplan.planners.llm), for plan_eval, the training callback and the CLI alike.
+# How the LLM planner decodes (voiceplan.planners.llm), for the evaluate* points, the training callback and the CLI alike.
 dtype: auto             # auto: bf16 where the hardware has fast bf16 (checked at run time), else fp32
 threads: null           # torch threads (null: torch's default). On a CPU shared with other jobs use 1: measured
                         # here under load, one decode step took 0.095 s with 1 thread and 0.65 s with 2

@@ -21,7 +21,7 @@ train:
   eval_every: 100           # 800 examples between dev evaluations
   save_every: 25            # and a checkpoint every 25 steps (about 15 minutes): a sitting that ends loses less
   patience: 5
-  clean_copies: true        # also each clean command as one hypothesis, as plan_eval's clean splits look
+  clean_copies: true        # also each clean command as one hypothesis, as the clean evaluation points look
   dev:
     per_split: 30
   work_dir: checkpoints/${model.name}-lora-full   # never resumes (or clobbers) quick's run

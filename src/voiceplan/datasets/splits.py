@@ -59,7 +59,8 @@ def spoken_path(cfg: DictConfig, split: str) -> Path:
 def sample_examples(examples: Sequence[Example], size: int | None, seed: int, split: str) -> list[Example]:
     """A seeded sample of `size` examples in file order (all of them when `size` is null or larger).
 
-    The draw depends only on the seed and the split's name, so plan_eval and every LLM evaluation point of
+    The draw depends only on the seed and the split's name (the `plan_eval` in the seed string is the name of
+    the stage that first drew it, kept so every sample stays the same), so every LLM evaluation point of
     a split (each WER copy keeps its clean split's order) score the same commands and compare directly."""
     if size is None or size >= len(examples):
         return list(examples)

@@ -111,7 +111,7 @@ def fewshot_k(fewshot_cfg: Mapping[str, Any] | None) -> int:
 
 def retriever_for(fewshot_cfg: Mapping[str, Any], train_cfg: Mapping[str, Any]) -> Retriever:
     """The retriever an adaptation's `fewshot` block asks for, over the pool of `train_cfg` (its `data` file and
-    `dev` slice). Built once per process for the same file and settings (plan_eval builds a planner per arena)."""
+    `dev` slice). Built once per process for the same file and settings (an evaluation builds a planner per arena)."""
     settings = tuple(sorted((k, tuple(v) if isinstance(v, list) else v)
                             for k, v in fewshot_cfg.items() if k != "k"))
     path = Path(str(train_cfg["data"]))

@@ -1,7 +1,7 @@
 """What the LLM stages share: the one way to load the trained model and to build their planner (which arena
 a split plans in is voiceplan.datasets.splits.arena_key, re-exported here).
 
-Training's dev evaluation, `plan_eval` and `evaluate` must plan alike (same planner, prompt, GCD setting and,
+Training's dev evaluation and every `evaluate*` point must plan alike (same planner, prompt, GCD setting and,
 for the few-shot adaptations, the same retrieval pool: the training set), so all build it here.
 """
 from __future__ import annotations

@@ -2,7 +2,7 @@
 
 Why a stage: SmolLM2 ships as a quantised GGUF file in a wheel; transformers can read it but refuses to save
 or train a model still marked GGUF-quantised, and dequantising on every load costs seconds. Doing it once
-gives `train` and `plan_eval` an ordinary checkpoint (and DVC caches it). A model loaded as it is (Phi-3 from
+gives `train` and the `evaluate*` points an ordinary checkpoint (and DVC caches it). A model loaded as it is (Phi-3 from
 a local folder or the hub) only has its availability checked and a manifest written.
 """
 from __future__ import annotations

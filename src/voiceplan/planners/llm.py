@@ -198,7 +198,7 @@ def conf_group(group: str, name: str) -> dict[str, Any]:
 class LLMPlannerSpec:
     """Everything an LLMPlanner is made of besides its arena and loaded model, read from the configuration in
     one place: the registry (`voiceplan plan --planner llm`), every LLM stage (training's dev evaluation,
-    `plan_eval`, `evaluate`, `evaluate_operator`) and the benchmark all build their planners from it, so they
+    every `evaluate*` point) and the benchmark all build their planners from it, so they
     cannot drift apart (a mismatch of this kind was the bug fixed in aa38a49). Vary it with
     `dataclasses.replace` (the benchmark's naive and batch-size variants)."""
 
