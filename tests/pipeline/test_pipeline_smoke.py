@@ -1,8 +1,8 @@
 """`dvc repro` of the whole pipeline on the smoke profile, in a throwaway copy of the checkout.
 
 This is the same code path as `make repro` (profile quick), only smaller; it also checks that the
-stages are deterministic (a forced rerun reproduces the same output hashes) and leave no Hydra
-output folders behind.
+stages are deterministic (a forced rerun of each stage and of one item per matrix reproduces the same output
+hashes) and leave no Hydra output folders behind.
 """
 import os
 import subprocess
@@ -51,12 +51,18 @@ def test_smoke_repro_produces_every_split(smoke_repo):
 
 
 def test_smoke_repro_is_deterministic(smoke_repo):
+    """A forced rerun of every stage, and of one item of every matrix (its other items run the same script
+    with other params), reproduces the same output hashes. One item a matrix, not all: the whole forced repro
+    took about 8 of the suite's 20 minutes on 2 cores."""
     repo, env = smoke_repo
     before = yaml.safe_load((repo / "dvc.lock").read_text())
-    _run(["dvc", "repro", "--force"], repo, env)
+    chosen: dict[str, str] = {}
+    for name in before["stages"]:
+        chosen.setdefault(name.split("@")[0], name)
+    _run(["dvc", "repro", "--force", "--single-item", *chosen.values()], repo, env)
     after = yaml.safe_load((repo / "dvc.lock").read_text())
-    for name, stage in before["stages"].items():
-        assert stage.get("outs") == after["stages"][name].get("outs"), f"stage {name} is not deterministic"
+    for name in chosen.values():
+        assert before["stages"][name].get("outs") == after["stages"][name].get("outs"), f"stage {name} is not deterministic"
 
 
 def test_smoke_runs_are_tracked(smoke_repo):

@@ -119,3 +119,19 @@ def test_checkpoints_between_evaluations_resume_the_same_run(tiny, records, tmp_
     assert [e["step"] for e in resumed.curve] == [e["step"] for e in whole.curve] == [4, 8]
     assert resumed.best_step == whole.best_step == 8
     assert [e["loss"] for e in resumed.losses] == pytest.approx([e["loss"] for e in whole.losses])
+
+
+def test_a_resumed_run_takes_the_current_checkpoint_interval(tiny, records, tmp_path):
+    """A run checkpointed only at its evaluations, resumed with `save_every`, saves between them from then on
+    (transformers alone would keep the interval stored in the checkpoint)."""
+    import dataclasses
+    import shutil
+
+    spec = TrainSpec(max_steps=8, eval_every=4, patience=5, grad_accum=1, learning_rate=1e-3, save_total_limit=5)
+    work = tmp_path / "work"
+    train_adapter(tiny, records, spec, work_dir=work, evaluate=Scripted([0.1, 0.2]), seed=0)
+    shutil.rmtree(work / "checkpoint-8")                      # the sitting ended after step 4's checkpoint
+    out = train_adapter(tiny, records, dataclasses.replace(spec, save_every=2), work_dir=work,
+                        evaluate=Scripted([0.2]), seed=0)
+    assert out.resumed_from == 4 and out.steps == 8
+    assert (work / "checkpoint-6" / STATE_FILE).exists()

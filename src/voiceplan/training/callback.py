@@ -115,6 +115,10 @@ class ActionSuccessCallback(TrainerCallback):
 
     def on_train_begin(self, args: TrainingArguments, state: TrainerState, control: TrainerControl, **kwargs: Any):
         self._since = time.monotonic()
+        if args.save_strategy == "steps" and args.save_steps >= 1:
+            # transformers restores a resumed run's save interval with its state; `save_every` says where a run
+            # may stop, not what it learns, so the current setting wins (the evaluations still save too)
+            state.save_steps = int(args.save_steps)
         if self.budget_s is not None and self.state.elapsed_s >= self.budget_s:
             control.should_training_stop = True     # resumed after the budget was already spent
             self.state.stopped = self.state.stopped or "budget"
