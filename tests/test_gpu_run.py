@@ -65,8 +65,9 @@ def test_without_cuda_it_refuses_unless_allowed():
     assert "--allow-cpu" in done.stderr and len(done.stderr.strip().splitlines()) == 1
 
 
-def test_dry_run_writes_only_under_out_and_work(tmp_path):
-    done = _gpu_run("--allow-cpu", "--dry-run", "--out", str(tmp_path / "out"), "--work", str(tmp_path / "work"))
+def test_dry_run_writes_only_under_out_and_work(tiny_data, tmp_path):
+    done = _gpu_run("--allow-cpu", "--dry-run", "--out", str(tmp_path / "out"), "--work", str(tmp_path / "work"),
+                    "--", f"paths.data={tiny_data}", *points_here(tiny_data))
     assert done.returncode == 0, done.stderr
     commands = done.stdout.strip().splitlines()
     assert [c.split()[1] for c in commands] == ["stages/prepare_model.py", "stages/train.py", "stages/evaluate.py",
@@ -109,13 +110,18 @@ def tiny_data(tmp_path_factory):
     return base
 
 
+def points_here(tiny_data: Path) -> list[str]:
+    """No converted ALFRED in this checkout (a clean clone, CI): the gpsr2024 points only."""
+    return [] if (tiny_data / "alfred").is_dir() else [
+        "gpu.points=[{split: gpsr2024_seen, wer: null}, {split: gpsr2024_unseen, wer: null}, "
+        "{split: gpsr2024_seen, wer: 0.3}, {split: gpsr2024_unseen, wer: 0.3}]"]
+
+
 def test_cpu_run_end_to_end(tiny_data, tmp_path):
     """The whole run on the CPU with the tiny random Llama: prepare, train 2 steps, score every point (2
     commands each), summary.json and summary.md beside the adapter, nothing outside --out and --work."""
     out, work = tmp_path / "out", tmp_path / "work"
-    points = [] if (tiny_data / "alfred").is_dir() else [   # no converted ALFRED here: the gpsr2024 points only
-        "gpu.points=[{split: gpsr2024_seen, wer: null}, {split: gpsr2024_unseen, wer: null}, "
-        "{split: gpsr2024_seen, wer: 0.3}, {split: gpsr2024_unseen, wer: 0.3}]"]
+    points = points_here(tiny_data)
     before = {p: p.exists() for p in (ROOT / "reports" / "gpu", ROOT / "checkpoints" / "gpu")}
     start = time.monotonic()
     done = _gpu_run("--allow-cpu", "--model", "tiny_random", "--out", str(out), "--work", str(work), "--",
@@ -155,7 +161,7 @@ def test_past_the_deadline_phases_are_skipped_and_said_so(tiny_data, tmp_path):
                                  "wer": "clean", "n": 9, "sr": 1.0}))
     os.utime(stale, (0, 0))
     done = _gpu_run("--allow-cpu", "--model", "tiny_random", "--out", str(out), "--work", str(tmp_path / "work"),
-                    "--", f"paths.data={tiny_data}", "gpu.minutes=0")
+                    "--", f"paths.data={tiny_data}", "gpu.minutes=0", *points_here(tiny_data))
     assert done.returncode == 1, done.stderr
     summary = json.loads((out / "summary.json").read_text())
     assert [p.get("skipped") for p in summary["phases"]] == ["deadline"]   # prepare_model not begun: stop there

@@ -56,9 +56,12 @@ def test_smoke_repro_is_deterministic(smoke_repo):
     took about 8 of the suite's 20 minutes on 2 cores."""
     repo, env = smoke_repo
     before = yaml.safe_load((repo / "dvc.lock").read_text())
+    # the lock also keeps entries of matrix items the committed (quick) params had and smoke's do not
+    current = set(_run(["dvc", "stage", "list", "--name-only"], repo, env).split())
     chosen: dict[str, str] = {}
     for name in before["stages"]:
-        chosen.setdefault(name.split("@")[0], name)
+        if name in current:
+            chosen.setdefault(name.split("@")[0], name)
     _run(["dvc", "repro", "--force", "--single-item", *chosen.values()], repo, env)
     after = yaml.safe_load((repo / "dvc.lock").read_text())
     for name in chosen.values():
