@@ -18,5 +18,5 @@ profile:
 train:
   budget_minutes: 120
   eval_every: 50
-  clean_copies: true        # also each clean command as one hypothesis, as plan_eval's clean splits look
+  clean_copies: true        # also each clean command as one hypothesis, as the clean evaluation points (evaluate_trained_clean) look
   work_dir: checkpoints/${model.name}-lora-cpu_full   # never resumes (or clobbers) quick's run

@@ -38,8 +38,15 @@ train:                      # a few steps on tiny_random: code path, not quality
     per_split: 1
 decoding:
   max_new_tokens: 48        # an untrained model never ends its plan: bound the smoke run's decoding
+# Each matrix with one split per arena, not every split: every point is a process of its own (about 15 s of
+# imports, Hydra and MLflow on 2 cores whatever its size), and the smoke repro was the suite's critical path.
 noise:
   wer_levels: [0.0, 0.3]    # two levels: the matrices' wiring, in a fraction of the points
+  eval_splits: [gpsr2024_unseen]
+  spoken:
+    splits: [gpsr2024_unseen]
 eval:
+  splits: [gpsr_train, gpsr2024_unseen, alfred_valid_unseen]   # the three arenas: GPSR 2018, RoboCup 2024, ALFRED
+  operator_splits: [operator_robocup2024]
   untrained_adaptations: [none, fewshot_gcd]   # one point without and one with GCD (+ retrieval)
   trained_adaptations: [lora_gcd]

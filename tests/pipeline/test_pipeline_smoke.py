@@ -1,8 +1,8 @@
 """`dvc repro` of the whole pipeline on the smoke profile, in a throwaway copy of the checkout.
 
-This is the same code path as `make repro` (profile quick), only smaller; it also checks that the
-stages are deterministic (a forced rerun of each stage and of one item per matrix reproduces the same output
-hashes) and leave no Hydra output folders behind.
+This is the same code path as `make repro` (profile quick), only smaller: every stage, each matrix over one
+split per arena (conf/profile/smoke.yaml). It also checks that the stage scripts are deterministic (a forced
+rerun of each reproduces the same output hashes) and leave no Hydra output folders behind.
 """
 import os
 import subprocess
@@ -50,18 +50,25 @@ def test_smoke_repro_produces_every_split(smoke_repo):
     assert not (repo / "outputs").exists() and not (repo / ".hydra").exists()
 
 
+# Every evaluate* matrix runs the one evaluation script (pipeline/evaluate.run) on other inputs: its forced
+# rerun is one rule point and one LLM point, not all nine matrices (each point is a process of about 15 s).
+EVALUATION_RERUN = ("evaluate", "evaluate_trained")
+
+
 def test_smoke_repro_is_deterministic(smoke_repo):
-    """A forced rerun of every stage, and of one item of every matrix (its other items run the same script
-    with other params), reproduces the same output hashes. One item a matrix, not all: the whole forced repro
-    took about 8 of the suite's 20 minutes on 2 cores."""
+    """A forced rerun of every stage script once (one item of a matrix; for the evaluation script, one rule
+    and one LLM point) reproduces the same output hashes. Not the whole forced repro: it took about 8 of the
+    suite's 20 minutes on 2 cores."""
     repo, env = smoke_repo
     before = yaml.safe_load((repo / "dvc.lock").read_text())
     # the lock also keeps entries of matrix items the committed (quick) params had and smoke's do not
     current = set(_run(["dvc", "stage", "list", "--name-only"], repo, env).split())
     chosen: dict[str, str] = {}
     for name in before["stages"]:
-        if name in current:
-            chosen.setdefault(name.split("@")[0], name)
+        stage = name.split("@")[0]
+        if name in current and (not stage.startswith("evaluate") or stage in EVALUATION_RERUN):
+            chosen.setdefault(stage, name)
+    assert set(EVALUATION_RERUN) <= set(chosen) and {"generate_commands", "train", "report"} <= set(chosen)
     _run(["dvc", "repro", "--force", "--single-item", *chosen.values()], repo, env)
     after = yaml.safe_load((repo / "dvc.lock").read_text())
     for name in chosen.values():
@@ -84,7 +91,8 @@ def test_smoke_repro_makes_and_scores_the_operator_splits(smoke_repo):
     repo, _ = smoke_repo
     made = yaml.safe_load((repo / "reports/datasets/operator.json").read_text())
     truth = yaml.safe_load((repo / "reports/metrics/ground_truth.json").read_text())
-    for split in ("operator_gpsr2018", "operator_robocup2024"):
+    assert made["operator_gpsr2018"]["kept"] > 0 and made["operator_robocup2024"]["kept"] > 0
+    for split in yaml.safe_load((repo / "params.yaml").read_text())["eval"]["operator_splits"]:
         scored = yaml.safe_load((repo / "reports/metrics/eval/rule-none" / f"{split}-clean.json").read_text())
         assert made[split]["kept"] > 0 and truth[split]["sr"] == 1.0
         assert scored["n"] == made[split]["kept"] and scored["split"] == split
