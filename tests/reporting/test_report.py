@@ -7,6 +7,8 @@ import pytest
 
 SPLITS = ("gpsr2024_seen", "gpsr2024_unseen", "alfred_valid_seen", "alfred_valid_unseen")
 FIGURES = ("fig3_generalization.png", "fig4_wer.png", "fig5_ablation.png")
+EVERY_SPLIT = ["eval.splits=${splits.all}", "eval.operator_splits=${splits.operator}",
+               "noise.eval_splits=${splits.test}", "noise.spoken.splits=${splits.test}"]
 
 
 def _m(sr: float, n: int = 20, **extra: float) -> dict:
@@ -57,7 +59,8 @@ def _cfg(root: Path, reports: Path):
 
     GlobalHydra.instance().clear()
     with initialize_config_dir(str(root / "conf"), version_base=None):
-        cfg = compose("config", overrides=["profile=smoke", f"paths.reports={reports}"])
+        # the fixed metrics cover every split: the report's split lists as committed, not smoke's one per arena
+        cfg = compose("config", overrides=["profile=smoke", f"paths.reports={reports}", *EVERY_SPLIT])
     GlobalHydra.instance().clear()
     return cfg
 
