@@ -29,7 +29,6 @@ profile:
       alfred_valid_seen: 2
       alfred_valid_unseen: 2
 train:                      # a few steps on tiny_random: code path, not quality
-  threads: 1                # the suite runs two workers on 2 cores: a two-thread torch call stalls beside the other
   max_steps: 4
   eval_every: 4             # one dev evaluation (the callback's decisions are unit-tested in tests/training)
   patience: 2
@@ -38,7 +37,6 @@ train:                      # a few steps on tiny_random: code path, not quality
   dev:
     per_split: 1
 decoding:
-  threads: 1                # as train.threads
   max_new_tokens: 48        # an untrained model never ends its plan: bound the smoke run's decoding
 # Each matrix with one split per arena, not every split: every point is a process of its own (about 15 s of
 # imports, Hydra and MLflow on 2 cores whatever its size), and the smoke repro was the suite's critical path.
