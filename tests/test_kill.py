@@ -74,10 +74,11 @@ def test_sigkill_mid_write_is_reported_and_repaired(repo: Path, monkeypatch: pyt
     assert len(before) == 5
 
     # kill the whole process group (dvc and the stage) as soon as a temp file shows the stage writing; on a
-    # loaded machine the poll can miss the short-lived temp files, so a run that finished unseen is retried
+    # loaded machine the poll can miss the short-lived temp files, so a run that finished unseen is retried,
+    # and so is one whose kill landed only after the stage had written everything (dvc still hashing)
     seen: list = []
     stray = set(_temps(repo))       # temp files the copied checkout brought along are not this run's
-    for _attempt in range(3):
+    for _attempt in range(5):
         proc = subprocess.Popen(["dvc", "repro", "--force", "generate_commands"], cwd=repo, env=env,
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, start_new_session=True)
         deadline = time.monotonic() + 60
@@ -92,11 +93,10 @@ def test_sigkill_mid_write_is_reported_and_repaired(repo: Path, monkeypatch: pyt
             except ProcessLookupError:      # it ended between the poll and the kill
                 pass
         proc.wait(timeout=30)
-        if seen and killed:
+        if seen and killed and _hashes(repo) != before:
             break
         seen = []
-    assert seen, "the stage finished before it could be killed mid-write (three tries)"
-    assert _hashes(repo) != before
+    assert seen, "the stage finished its writes before it could be killed mid-write (five tries)"
     assert "RUNNING" in _statuses(env, "generate_commands")
 
     status = _run(["dvc", "status", "generate_commands"], repo, env).stdout
