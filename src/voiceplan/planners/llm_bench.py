@@ -154,6 +154,11 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     _say("naive fp32, one at a time")
     naive_planner = planner(fp32, gcd=False, batch_size=1, prefix_cache=False)
     naive_records, result["naive_fp32_one_at_a_time"] = _naive(fp32, naive_planner, items)
+    size = int(decoding["batch_size"])
+    # batching alone, in the same number format as naive: bf16 rounds a row's logits differently with its
+    # batch's shape, fp32 does not (enough to flip a greedy choice), so this is the batched code's own agreement
+    _say(f"batched {size}, no GCD, fp32")
+    plain_fp32_records, result["batched_fp32"] = _batched(planner(fp32, gcd=False, batch_size=size), items)
     del fp32, naive_planner
     loaded = load_model(model_cfg, adapter=adapter, dtype=compute)
     if compute != "float32":
@@ -163,7 +168,6 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
         naive_same_records, result[f"naive_{compute}_one_at_a_time"] = _naive(loaded, naive_same, items)
     else:
         naive_same_records = naive_records
-    size = int(decoding["batch_size"])
     _say(f"batched {size}, no GCD")
     plain = planner(loaded, gcd=False, batch_size=size)
     plain_records, result["batched"] = _batched(plain, items)
@@ -196,7 +200,8 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
         same_s = result[f"naive_{compute}_one_at_a_time"]["total_s"]
         result["speedup_best_batch_size"][f"vs_naive_{compute}"] = round(same_s / best["total_s"], 2)
     result["speedup_without_gcd"] = round(naive_s / result["batched"]["total_s"], 2)
-    result["agreement_with_naive"] = {"batched_vs_naive_fp32": _agreement(naive_records, plain_records),
+    result["agreement_with_naive"] = {"batched_fp32_vs_naive_fp32": _agreement(naive_records, plain_fp32_records),
+                                      "batched_vs_naive_fp32": _agreement(naive_records, plain_records),
                                       f"batched_vs_naive_{compute}": _agreement(naive_same_records, plain_records),
                                       "batched_gcd_vs_naive_fp32": _agreement(naive_records, gcd_records)}
     result["determinism"] = {
