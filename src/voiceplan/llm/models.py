@@ -128,6 +128,23 @@ def check_available(model_cfg: Mapping[str, Any], adapter: str | Path | None = N
     return where
 
 
+def planning_copy(model: Any, dtype: torch.dtype) -> Any:
+    """A copy of a model in training as `load_model` gives it to the planner: LoRA merged into the base
+    weights, cast to `dtype`, eval mode; the model in training is untouched. On a CPU a peft model under
+    autocast casts every fp32 weight to bf16 on every decode step and runs each LoRA branch beside its layer,
+    so the dev evaluation planned at 2.7 s a command where the merged bf16 planner takes about 1.1 s. A
+    quantized (4-bit) model is returned as it is: it cannot be merged exactly, and it runs on a GPU."""
+    import copy
+
+    if getattr(model, "is_loaded_in_4bit", False) or getattr(getattr(model, "base_model", None),
+                                                             "is_loaded_in_4bit", False):
+        return model
+    clone = copy.deepcopy(model)
+    if hasattr(clone, "merge_and_unload"):
+        clone = clone.merge_and_unload()
+    return clone.to(dtype).eval()
+
+
 def load_model(model_cfg: Mapping[str, Any], *, adapter: str | Path | None = None, dtype: str = "auto",
                merge_adapter: bool = True) -> LoadedModel:
     """The model (weights cast to the compute dtype, eval mode) and its tokenizer, with a LoRA adapter

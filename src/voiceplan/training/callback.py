@@ -29,7 +29,9 @@ DEV_METRICS = ("action_success", "sr", "gc", "ec", "empty", "invalid")
 
 
 class DevEvaluator:
-    """Plans the dev slice with the model in training and scores it (one planner per arena).
+    """Plans the dev slice with the model in training and scores it (one planner per arena). With
+    `planning_copy` it plans with what that returns for the model (voiceplan.llm.models.planning_copy: merged
+    and cast as the deployed planner loads it), made once per evaluation.
 
     `planner_for(key, model)` builds an `LLMPlanner` for an arena key (the split's arena; ALFRED: None).
     The planners are built afresh at every evaluation: a planner keeps the KV cache of the shared prompt
@@ -37,12 +39,14 @@ class DevEvaluator:
     """
 
     def __init__(self, dev: Sequence[Example], arena_key: Callable[[Example], str],
-                 planner_for: Callable[[str, Any], Any], autocast: Callable[[], Any] | None = None) -> None:
+                 planner_for: Callable[[str, Any], Any], autocast: Callable[[], Any] | None = None,
+                 planning_copy: Callable[[Any], Any] | None = None) -> None:
         self.groups: dict[str, list[Example]] = {}
         for example in dev:
             self.groups.setdefault(arena_key(example), []).append(example)
         self.planner_for = planner_for
         self.autocast = autocast
+        self.planning_copy = planning_copy   # model in training -> the model the planner plans with
 
     def __call__(self, model: Any) -> dict[str, float]:
         import contextlib
@@ -57,8 +61,9 @@ class DevEvaluator:
         n = 0
         try:
             with torch.no_grad(), (self.autocast() if self.autocast else contextlib.nullcontext()):
+                planning = self.planning_copy(model) if self.planning_copy else model
                 for key, examples in sorted(self.groups.items()):
-                    _, metrics = evaluate_planner(self.planner_for(key, model), examples, desc=f"dev {key}")
+                    _, metrics = evaluate_planner(self.planner_for(key, planning), examples, desc=f"dev {key}")
                     overall = metrics["overall"]
                     for m in DEV_METRICS:
                         totals[m] += float(overall[m]) * overall["n"]

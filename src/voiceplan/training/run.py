@@ -85,7 +85,7 @@ def run(job: TrainJob) -> TrainResult:
     import mlflow
     import torch
 
-    from voiceplan.llm.models import ModelUnavailable, load_model
+    from voiceplan.llm.models import ModelUnavailable, load_model, planning_copy
     from voiceplan.llm.numerics import autocast, choose_dtype
     from voiceplan.training.callback import DevEvaluator
     from voiceplan.training.data import load_training_data, retrieved_shots, to_records
@@ -122,8 +122,11 @@ def run(job: TrainJob) -> TrainResult:
     shots = retrieved_shots(data.train, data.train, job.fewshot, job.prompt) if job.fewshot else None
     records, dropped = drop_long(to_records(data.train, loaded.tokenizer, job.prompt, shots=shots),
                                  loaded.tokenizer, spec.max_length)
+    # the dev slice is planned as the evaluation stages plan: LoRA merged, in the compute dtype (on a CPU
+    # planning under autocast with the LoRA branches beside each layer took 2.4x as long)
     evaluator = DevEvaluator(data.dev, lambda e: job.dev_arena.get(e.split, "alfred"),
-                             _dev_planners(job, loaded), autocast=lambda: autocast(compute_dtype))
+                             _dev_planners(job, loaded), autocast=lambda: autocast(compute_dtype),
+                             planning_copy=lambda model: planning_copy(model, compute_dtype or torch.float32))
     with mlflow.start_run(run_name="training", nested=True):
         outcome = train_adapter(loaded, records, spec, work_dir=work_dir, evaluate=evaluator, seed=job.seed,
                                 compute_dtype=compute_dtype,
