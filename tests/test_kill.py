@@ -97,6 +97,7 @@ def test_sigkill_mid_write_is_reported_and_repaired(repo: Path, monkeypatch: pyt
             break
         seen = []
     assert seen, "the stage finished its writes before it could be killed mid-write (five tries)"
+    assert _hashes(repo) != before
     assert "RUNNING" in _statuses(env, "generate_commands")
 
     status = _run(["dvc", "status", "generate_commands"], repo, env).stdout

@@ -81,12 +81,10 @@ class Decoder:
     def _forward(self, ids: torch.Tensor, mask: torch.Tensor, positions: torch.Tensor, cache: Any) -> Any:
         """The logits of each row's last position.
 
-        Two CPU costs a single row used to pay on every multi-token pass (its prompt, a fast-forwarded run of
-        forced tokens), measured at batch 1: `logits_to_keep=1` slices the last position as a strided 3-D view,
-        which `torch.matmul` cannot fold into one GEMM, so it copied the 49,152 x 576 tied LM head into a batched
-        GEMM (90 ms a pass); an index tensor keeps one contiguous row and the head runs as one GEMM. And a mask
-        without padding (every row at batch 1) is dropped: transformers then builds the causal part itself and
-        SDPA reads the 3 KV heads in place instead of expanding them to 9 (2 ms a layer at 900 tokens)."""
+        `logits_to_keep=1` slices the last position as a strided 3-D view, which `torch.matmul` cannot fold into
+        one GEMM, so every multi-token pass of a single row (its prompt, a fast-forwarded run of forced tokens)
+        copied the 49,152 x 576 tied LM head into a batched GEMM (90 ms a pass, measured at batch 1); an index
+        tensor keeps one contiguous row and the head runs as one GEMM."""
         last = torch.tensor([ids.shape[1] - 1], device=ids.device)
         return self.model(input_ids=ids, attention_mask=mask, position_ids=positions,
                           cache=cache, use_cache=True, logits_to_keep=last)

@@ -132,7 +132,7 @@ def planning_copy(model: Any, dtype: torch.dtype) -> Any:
     """A copy of a model in training as `load_model` gives it to the planner: LoRA merged into the base
     weights, cast to `dtype`, eval mode; the model in training is untouched. On a CPU a peft model under
     autocast casts every fp32 weight to bf16 on every decode step and runs each LoRA branch beside its layer,
-    so the dev evaluation planned at 2.7 s a command where the merged bf16 planner takes about 1.1 s. A
+    so the dev evaluation planned 24 dev commands in 79 s where the merged bf16 copy took 45 s. A
     quantized (4-bit) model is returned as it is: it cannot be merged exactly, and it runs on a GPU."""
     import copy
 

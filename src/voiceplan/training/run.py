@@ -123,7 +123,7 @@ def run(job: TrainJob) -> TrainResult:
     records, dropped = drop_long(to_records(data.train, loaded.tokenizer, job.prompt, shots=shots),
                                  loaded.tokenizer, spec.max_length)
     # the dev slice is planned as the evaluation stages plan: LoRA merged, in the compute dtype (on a CPU
-    # planning under autocast with the LoRA branches beside each layer took 2.4x as long)
+    # planning under autocast with the LoRA branches beside each layer took 1.75x as long)
     evaluator = DevEvaluator(data.dev, lambda e: job.dev_arena.get(e.split, "alfred"),
                              _dev_planners(job, loaded), autocast=lambda: autocast(compute_dtype),
                              planning_copy=lambda model: planning_copy(model, compute_dtype or torch.float32))
