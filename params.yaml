@@ -974,6 +974,7 @@ decoding:
   max_new_tokens: 192
   prefix_cache: true
   fast_forward: false
+  draft_tokens: 0
   grammar:
     text_max_chars: 80
     info_max_chars: 40

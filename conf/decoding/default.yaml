@@ -6,6 +6,7 @@ batch_size: 16          # prompts per forward pass, sorted by length so padding 
 max_new_tokens: 192     # the longest ground-truth plan is 137 SmolLM2 tokens
 prefix_cache: true      # the prompt's shared start (system text) is read once; its KV cache is reused
 fast_forward: false     # batch 1: feed the tokens the grammar forces in one pass (README: measured gain)
+draft_tokens: 0         # batch 1: tokens guessed by prompt lookup, checked in the same pass (0: off; README)
 grammar:                # bounds of the per-arena plan grammar (voiceplan.llm.grammar)
   text_max_chars: 80    # `text` (ground truth: at most 33)
   info_max_chars: 40    # `object_info`, `person_info` (ground truth: at most 23)

@@ -72,3 +72,28 @@ def test_fast_forward_keeps_the_grammar(tiny, arena, prompts):
         if g.stopped:
             assert validator.is_valid(json.loads(g.text))
     assert dec.timings.decode_steps < dec.timings.decode_tokens
+
+
+def test_lookup_draft_follows_the_latest_earlier_occurrence(tiny):
+    dec = decoder(tiny, draft_tokens=3)
+    assert dec._draft([7, 1, 2, 3, 9, 1, 2, 5, 6, 1, 2], None, 3) == [5, 6, 1]   # the later "1 2" wins
+    assert dec._draft([4, 5, 6, 4], None, 2) == [5, 6]                            # falls back to one token
+    assert dec._draft([1, 2, 3], None, 3) == []                                   # nothing seen before
+    assert dec._draft([1, 2, 1], None, 0) == []
+
+
+@pytest.mark.parametrize("gcd", [False, True])
+def test_drafts_change_no_token(tiny, arena, prompts, gcd):
+    """Prompt-lookup drafts are checked against the model's own choices: the tokens are those of decoding
+    without them (fp32, so one pass of several tokens rounds as several passes of one), also where a guess
+    fails and the cache is cut back, and the token budget ends a row at the same place."""
+    grammar = grammar_for(arena, tiny.model, tiny.tokenizer) if gcd else None
+    for budget in (16, 40):
+        plain = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=budget,
+                        fast_forward=True)
+        drafting = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=budget,
+                           fast_forward=True, draft_tokens=6)
+        for p in prompts:
+            want, got = plain.generate([p], grammar)[0], drafting.generate([p], grammar)[0]
+            assert (got.token_ids, got.stopped, got.text) == (want.token_ids, want.stopped, want.text)
+        assert drafting.timings.decode_steps <= plain.timings.decode_steps

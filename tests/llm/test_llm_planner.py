@@ -127,3 +127,14 @@ def test_pipeline_default_missing_model_names_prepare_model(tiny_cfg, tmp_path, 
     cfg.train.out_dir = str(tmp_path / "adapter")
     with pytest.raises(ModelUnavailable, match="dvc repro train"):
         llm_planner(arena, cfg=cfg, adaptation="lora_gcd")
+
+
+def test_robot_decoding_overrides_known_settings_only():
+    """conf/decoding/robot.yaml (the single-command path) names only settings the pipeline's decoding has, and
+    only speed-only ones, so it cannot change what a trained adapter's record says about decoding."""
+    from voiceplan.planners.llm import conf_group, robot_decoding
+    from voiceplan.training.fingerprint import SPEED_ONLY_DECODING
+
+    robot = robot_decoding()
+    assert robot["fast_forward"] is True and robot["draft_tokens"] > 0
+    assert set(robot) <= set(conf_group("decoding", "default")) and set(robot) <= set(SPEED_ONLY_DECODING)

@@ -37,12 +37,16 @@ def test_every_field_is_written(tiny_cfg: dict[str, Any], bench_data: Path, tmp_
     result = bench_planner(bench_data, n=4, split=SPLIT, cfg=cfg, sizes=(2, 4))
     assert "skipped" not in result, result
     for path in ("naive_fp32_one_at_a_time", "batched", "batched_gcd", "batched_gcd_no_prefix_cache",
-                 "deployed_batch1_gcd_latency", "deployed_batch1_gcd_fast_forward_latency"):
+                 "deployed_batch1_gcd_latency", "deployed_batch1_gcd_fast_forward_latency",
+                 "deployed_batch1_gcd_robot_latency"):
         assert path in result, path
     assert set(result["batched_gcd_by_batch_size"]) == {"2", "4"}
     for row in result["batched_gcd_by_batch_size"].values():
         assert {"plans_per_s", "median_s_per_plan", "p90_s_per_plan", "speedup_vs_naive_fp32"} <= set(row)
     assert {"p50_s", "p90_s"} <= set(result["deployed_batch1_gcd_fast_forward_latency"])
+    robot = result["deployed_batch1_gcd_robot_latency"]
+    assert {"p50_s", "p90_s", "passes"} <= set(robot) and robot["decoding"]["draft_tokens"] > 0
+    assert robot["passes"] <= result["deployed_batch1_gcd_fast_forward_latency"]["passes"]
     assert {"dtype", "reason", "cpu_model", "flags_seen"} <= set(result["dtype_choice"])
     agreement = result["agreement_with_naive"]
     assert "batched_fp32_vs_naive_fp32" in agreement and "batched_gcd_vs_naive_fp32" in agreement

@@ -5,8 +5,9 @@ Why (measured 2026-12-20 on 2 Zen 5 cores, bf16, SmolLM2-135M's 9 query heads ov
 - A decode step asks one query per row. SDPA's CPU flash kernel takes 0.57 ms for it at batch 1 and 8.7 ms at
   batch 16, where two fp32 matmuls and a softmax take 0.17 and 1.96 ms: the kernel is built for long query
   blocks. Every row's 3 query heads per KV head are folded into one matmul against that head's keys, so no KV is
-  expanded. The scores are fp32, as inside the flash kernel: outputs agree with it to the bf16 rounding of the
-  result (at most 1e-3 on unit-scale values).
+  expanded. The scores and softmax are fp32 and the weights times the values run in the cache's format, as inside
+  the flash kernel (bf16: 0.58 ms against 0.72 ms with fp32 values at batch 16, 2026-12-21): outputs agree with
+  it to the bf16 rounding of the result (at most 1e-2 on unit-scale values, the test's bound).
 - A pass of several queries with a mask (a prompt after a cached prefix, a fast-forwarded run of forced tokens)
   made transformers expand the 3 KV heads to 9 before SDPA (a copy of the whole cache per layer). SDPA's own
   `enable_gqa` reads them in place, bit for bit the same output.
@@ -38,7 +39,10 @@ def _one_query(query: torch.Tensor, key: torch.Tensor, value: torch.Tensor, mask
     if mask is not None:
         mask = mask.reshape(b, 1, 1, length)
         scores = scores.masked_fill(~mask, float("-inf")) if mask.dtype == torch.bool else scores + mask.float()
-    out = torch.matmul(scores.softmax(dim=-1), value.float())   # (b, kv, groups, d)
+    probs = scores.softmax(dim=-1)
+    if value.dtype != torch.float32:   # weights times values in the cache's format, as the flash kernel does
+        probs = probs.to(value.dtype)   # (no fp32 copy of every cached value per layer and step)
+    out = torch.matmul(probs, value)    # (b, kv, groups, d)
     return out.reshape(b, 1, heads, d).to(query.dtype)
 
 

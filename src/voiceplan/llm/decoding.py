@@ -7,6 +7,14 @@ its padding *between* the prefix and the suffix, masked out, and explicit positi
 exactly the positions it would see alone. Decoding is greedy, stops a row at the end of its plan (the
 template's end-of-turn / eos) and the batch when every row has stopped. A grammar (one llguidance matcher per
 row, voiceplan.llm.grammar) masks the logits before the argmax.
+
+A lone row (the robot's path: batch 1) can go faster two ways, both greedy-exact in exact arithmetic:
+`fast_forward` feeds the tokens the grammar forces in the same pass as the token chosen, and `draft_tokens`
+(prompt lookup) also feeds a guess of what follows: the tokens that followed the latest earlier occurrence of
+the last few tokens in the prompt or the plan so far (a plan mostly copies names from the command, the map and
+the retrieved examples' plans). One pass then scores every guessed position; the guesses are kept as long as
+each is the (grammar-masked) argmax of the position before it, and the cache is cut back to the last kept
+token. A pass of a few more tokens costs about what a pass of one does at batch 1 (the weights are read once).
 """
 from __future__ import annotations
 
@@ -69,6 +77,8 @@ class Decoder:
     max_new_tokens: int = 192
     prefix_cache: bool = True
     fast_forward: bool = False           # feed grammar-forced tokens in one pass (batch 1: the robot's path)
+    draft_tokens: int = 0                # batch 1: tokens guessed by prompt lookup and checked in one pass (0: off)
+    draft_ngram: int = 3                 # the longest tail matched to find the guess (shorter ones after)
     min_prefix: int = 16                 # shorter shared prefixes are not worth a cache
     _prefixes: "OrderedDict[tuple[int, ...], Any]" = field(default_factory=OrderedDict, repr=False)
     timings: Timings = field(default_factory=Timings, repr=False)
@@ -78,14 +88,15 @@ class Decoder:
     def device(self) -> torch.device:
         return next(self.model.parameters()).device
 
-    def _forward(self, ids: torch.Tensor, mask: torch.Tensor, positions: torch.Tensor, cache: Any) -> Any:
-        """The logits of each row's last position.
+    def _forward(self, ids: torch.Tensor, mask: torch.Tensor, positions: torch.Tensor, cache: Any,
+                 keep: int = 1) -> Any:
+        """The logits of each row's last `keep` positions.
 
         `logits_to_keep=1` slices the last position as a strided 3-D view, which `torch.matmul` cannot fold into
         one GEMM, so every multi-token pass of a single row (its prompt, a fast-forwarded run of forced tokens)
         copied the 49,152 x 576 tied LM head into a batched GEMM (90 ms a pass, measured at batch 1); an index
         tensor keeps one contiguous row and the head runs as one GEMM."""
-        last = torch.tensor([ids.shape[1] - 1], device=ids.device)
+        last = torch.arange(ids.shape[1] - keep, ids.shape[1], device=ids.device)
         return self.model(input_ids=ids, attention_mask=mask, position_ids=positions,
                           cache=cache, use_cache=True, logits_to_keep=last)
 
@@ -147,6 +158,9 @@ class Decoder:
 
         decode_start = time.perf_counter()
         constraint = grammar.start(b) if grammar is not None else None
+        if b == 1 and self.draft_tokens > 0:
+            row = self._decode_drafting(list(prompts[0]), logits, cache, mask, positions[:, -1], constraint, t)
+            return self._finish([row], t, start, decode_start)
         alive = list(range(b))                   # batch position -> row
         last_pos = positions[:, -1]
         generated: list[list[int]] = [[] for _ in range(b)]
@@ -195,11 +209,101 @@ class Decoder:
             last_pos = step_pos[:, -1]
             logits = self._forward(step_ids, mask, step_pos, cache).logits[:, -1, :].float()
             t.decode_steps += 1
+        return self._finish([Generation(row, "", stopped[i]) for i, row in enumerate(generated)], t, start,
+                            decode_start)
+
+    def _finish(self, rows: list[Generation], t: Timings, start: float, decode_start: float) -> list[Generation]:
+        """Decode the rows' text and book the batch's timings."""
         t.decode_s = time.perf_counter() - decode_start
         self.timings.add(t)
-        self.calls.append((b, time.perf_counter() - start))
-        return [Generation(row, self.tokenizer.decode(row, skip_special_tokens=True), stopped[i])
-                for i, row in enumerate(generated)]
+        self.calls.append((len(rows), time.perf_counter() - start))
+        for g in rows:
+            g.text = self.tokenizer.decode(g.token_ids, skip_special_tokens=True)
+        return rows
+
+    def _decode_drafting(self, prompt: list[int], logits: torch.Tensor, cache: Any, mask: torch.Tensor,
+                         last_pos: torch.Tensor, constraint: Any, t: Timings) -> Generation:
+        """Greedy decoding of a lone row with prompt-lookup drafts (see the module doc).
+
+        Each pass feeds what is chosen but not yet cached (`pending`: a token and what the grammar forces after
+        it) and then the draft; `logits` holds a row for the position after `pending` and one after each drafted
+        token. The same choices as without drafts, and at most `max_new_tokens` of them (as the batch loop)."""
+        dev = self.device
+        generated: list[int] = []
+        draft: list[int] = []
+        choices = 0
+        while True:
+            taken, pending, stopped, made = self._check_draft(logits, draft, constraint, t,
+                                                              self.max_new_tokens - choices)
+            choices += made
+            generated.extend(taken + pending)
+            t.decode_tokens += len(taken) + len(pending) + int(stopped)
+            if len(taken) < len(draft):        # the guesses after the first miss leave the cache
+                cut = len(draft) - len(taken)
+                cache.crop(-cut)
+                mask = mask[:, :mask.shape[1] - cut]
+            last_pos = last_pos + len(taken)
+            if stopped or choices >= self.max_new_tokens:
+                return Generation(generated, "", stopped)
+            draft = self._draft(prompt + generated, constraint, self.draft_tokens)
+            feed = pending + draft
+            step_ids = torch.tensor([feed], device=dev)
+            mask = torch.cat([mask, torch.ones((1, len(feed)), dtype=mask.dtype, device=dev)], dim=1)
+            step_pos = last_pos[:, None] + torch.arange(1, len(feed) + 1, device=dev)
+            last_pos = step_pos[:, -1] - len(draft)
+            logits = self._forward(step_ids, mask, step_pos, cache, keep=len(draft) + 1).logits[0].float()
+            t.decode_steps += 1
+
+    def _check_draft(self, logits: torch.Tensor, draft: list[int], constraint: Any, t: Timings,
+                     budget: int) -> tuple[list[int], list[int], bool, int]:
+        """Walk the positions one pass scored: the drafted tokens the model's own choices confirmed, the first
+        choice (with what the grammar forces after it) that is not in the cache, whether the row stopped, and
+        how many choices were made (at most `budget`)."""
+        taken: list[int] = []
+        made = 0
+        while True:
+            j = len(taken)                     # logits row j follows the first j drafted tokens
+            row_logits = logits[j:j + 1]
+            if constraint is not None:
+                g = time.perf_counter()
+                constraint.mask(row_logits, [0])
+                t.grammar_s += time.perf_counter() - g
+            tok = int(row_logits.argmax(dim=-1))
+            made += 1
+            if tok in self.stop_ids:
+                return taken, [], True, made
+            seq = [tok]
+            if constraint is not None:
+                g = time.perf_counter()
+                more = constraint.consume(0, tok)
+                if more and self.fast_forward:
+                    forced = constraint.forced(0)
+                    for f in forced:
+                        more = constraint.consume(0, f)
+                    seq.extend(forced)
+                t.grammar_s += time.perf_counter() - g
+                if not more:                       # the plan is complete: nothing but the end may follow
+                    return taken, seq, True, made
+            if made >= budget or draft[j:j + len(seq)] != seq:
+                return taken, seq, False, made
+            taken.extend(seq)
+
+    def _draft(self, context: list[int], constraint: Any, limit: int) -> list[int]:
+        """Prompt lookup: the tokens after the latest earlier occurrence of the context's last n tokens
+        (n = draft_ngram down to 1), cut where the grammar would refuse them."""
+        if limit <= 0:
+            return []
+        for n in range(min(self.draft_ngram, len(context) - 1), 0, -1):
+            tail = context[-n:]
+            for start in range(len(context) - n - 1, -1, -1):
+                if context[start:start + n] == tail:
+                    guess = context[start + n:start + n + limit]
+                    if constraint is not None:
+                        guess = guess[:constraint.valid_prefix(0, guess)]
+                    if guess:
+                        return guess
+                    break
+        return []
 
     def _prefix_length(self, prompts: Sequence[Sequence[int]], shared_prefix: Sequence[int] | None) -> int:
         if not self.prefix_cache:
@@ -213,3 +317,4 @@ class Decoder:
                 shared = batch_shared
         p = min(shared, min(len(x) for x in prompts) - 1)  # each row keeps >= 1 token of its own
         return p if p >= self.min_prefix else 0
+

@@ -171,6 +171,10 @@ class BatchConstraint:
         """Tokens the grammar forces next on this row (keys, punctuation, the rest of a unique name)."""
         return list(self.matchers[row].compute_ff_tokens())
 
+    def valid_prefix(self, row: int, tokens: list[int]) -> int:
+        """How many of `tokens` the grammar would take next on this row, in order (its state unchanged)."""
+        return int(self.matchers[row].validate_tokens(tokens)) if tokens else 0
+
     def accepting(self, row: int) -> bool:
         return bool(self.matchers[row].is_accepting())
 

@@ -71,9 +71,11 @@ def make_planner(args: argparse.Namespace, arena: Any) -> Any:
             raise ValueError(f"--{next(iter(llm_options))} only applies to --planner llm")
         return get_planner(args.planner, arena, limits=limits)
     from voiceplan.llm.models import ModelUnavailable
+    from voiceplan.planners.llm import robot_decoding
 
+    decoding = robot_decoding() if args.input is None else {}   # one command: the robot's path
     try:
-        return get_planner("llm", arena, limits=limits, **llm_options)
+        return get_planner("llm", arena, limits=limits, **llm_options, **decoding)
     except ModelUnavailable as exc:
         raise PlannerUnavailable(str(exc)) from None
 

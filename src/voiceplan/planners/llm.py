@@ -39,7 +39,7 @@ class LLMPlanner:
 
     def __init__(self, arena: Arena | None, *, loaded: LoadedModel, gcd: bool, prompt_cfg: Mapping[str, Any],
                  max_new_tokens: int = 192, batch_size: int = 16, prefix_cache: bool = True,
-                 fast_forward: bool = False, grammar: Mapping[str, Any] | None = None,
+                 fast_forward: bool = False, draft_tokens: int = 0, grammar: Mapping[str, Any] | None = None,
                  retriever: Retriever | None = None, shots: int = 0, limits: Limits | None = None) -> None:
         self.arena = arena
         self.limits = limits or default_limits()
@@ -51,7 +51,8 @@ class LLMPlanner:
         self.batch_size = max(1, int(batch_size))
         tok = loaded.tokenizer
         self.decoder = Decoder(loaded.model, tok, stop_ids=stop_ids(tok), max_new_tokens=int(max_new_tokens),
-                               prefix_cache=prefix_cache, fast_forward=fast_forward)
+                               prefix_cache=prefix_cache, fast_forward=fast_forward,
+                               draft_tokens=max(0, int(draft_tokens)))
         options = dict(grammar or {})
         # the grammar's bounds on free text, applied without GCD too (after parsing): a `say` is what a command
         # can ask, not a speech a transcript dictates
@@ -208,6 +209,7 @@ class LLMPlannerSpec:
     batch_size: int = 16
     prefix_cache: bool = True
     fast_forward: bool = False
+    draft_tokens: int = 0
     grammar: Mapping[str, Any] | None = None
     fewshot: Mapping[str, Any] | None = None   # the adaptation's retrieval block (None: no retrieved examples)
     train_cfg: Mapping[str, Any] | None = None  # where retrieval's pool is: train.data without the dev slice
@@ -234,6 +236,7 @@ class LLMPlannerSpec:
                    batch_size=int(decoding.get("batch_size", 16)),
                    prefix_cache=bool(decoding.get("prefix_cache", True)),
                    fast_forward=bool(decoding.get("fast_forward", False)),
+                   draft_tokens=int(decoding.get("draft_tokens", 0)),
                    grammar=decoding.get("grammar"), fewshot=adapt.get("fewshot") or None,
                    train_cfg=plain(cfg.train) if "train" in cfg else None, limits=limits)
 
@@ -243,8 +246,17 @@ class LLMPlannerSpec:
         retriever = retriever_for(self.fewshot, self.train_cfg or {}) if self.fewshot else None
         return LLMPlanner(arena, loaded=loaded, gcd=self.gcd, prompt_cfg=self.prompt_cfg,
                           max_new_tokens=self.max_new_tokens, batch_size=self.batch_size,
-                          prefix_cache=self.prefix_cache, fast_forward=self.fast_forward, grammar=self.grammar,
+                          prefix_cache=self.prefix_cache, fast_forward=self.fast_forward,
+                          draft_tokens=self.draft_tokens, grammar=self.grammar,
                           retriever=retriever, shots=fewshot_k(self.fewshot), limits=self.limits)
+
+
+def robot_decoding() -> dict[str, Any]:
+    """conf/decoding/robot.yaml's own values (over the pipeline's decoding): how one command at a time is
+    decoded on the robot's path, for the CLI's single command and the benchmark's batch-1 latency."""
+    values = conf_group("decoding", "robot")
+    values.pop("defaults", None)
+    return values
 
 
 def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter: str | Path | None = None,

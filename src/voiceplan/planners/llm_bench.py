@@ -2,7 +2,8 @@
 the same commands and adapter: the naive baseline (one command at a time, plain `model.generate`, fp32 and
 again in the planner's number format) against the batched planner (bf16 where the CPU has it, shared prefix
 cached) without GCD and with GCD at batch sizes 8/16/32/64, the same batch without the prefix cache, and the
-latency of every command on the robot's path (batch 1, GCD, with and without fast-forward). It also records
+latency of every command on the robot's path (batch 1, GCD: plain, with fast-forward, and with the robot's
+decoding, conf/decoding/robot.yaml: fast-forward and prompt-lookup drafts). It also records
 how many output lines change on a rerun with a fresh planner (must be 0: decoding is deterministic) and
 between batch sizes (different shapes round differently in bf16), and how often batched and naive agree.
 `grammar` compares the constrained-decoding backends.
@@ -123,7 +124,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     from voiceplan.llm.models import ModelUnavailable, load_model
     from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.numerics import choose_dtype
-    from voiceplan.planners.llm import LLMPlannerSpec, pipeline_config, use_threads
+    from voiceplan.planners.llm import LLMPlannerSpec, pipeline_config, robot_decoding, use_threads
 
     examples = _commands(data_dir, n, split)
     if not examples:
@@ -190,8 +191,16 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     _say("batch 1 (GCD; then with fast-forward), every command")
     one_records, result["deployed_batch1_gcd_latency"] = _latency(
         planner(loaded, gcd=True, batch_size=1), items)
-    ff_records, result["deployed_batch1_gcd_fast_forward_latency"] = _latency(
-        planner(loaded, gcd=True, batch_size=1, fast_forward=True), items)
+    ff_planner = planner(loaded, gcd=True, batch_size=1, fast_forward=True)
+    ff_records, latency = _latency(ff_planner, items)
+    result["deployed_batch1_gcd_fast_forward_latency"] = {**latency,
+                                                          "passes": ff_planner.decoder.timings.decode_steps}
+    robot = robot_decoding()   # conf/decoding/robot.yaml: fast-forward and prompt-lookup drafts
+    _say(f"batch 1, GCD, the robot's decoding ({robot}), every command")
+    robot_planner = planner(loaded, gcd=True, batch_size=1, **robot)
+    robot_records, latency = _latency(robot_planner, items)
+    result["deployed_batch1_gcd_robot_latency"] = {
+        **latency, "decoding": robot, "passes": robot_planner.decoder.timings.decode_steps}
     best = max(sweep.values(), key=lambda r: r["plans_per_s"])
     result["speedup"] = round(naive_s / result["batched_gcd"]["total_s"], 2)
     result["speedup_best_batch_size"] = {"batch_size": best["batch_size"],
@@ -208,6 +217,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
         "rerun_changed_lines": _changed(gcd_records, again),
         "changed_vs_batch_16": {f"batch_{b}": _changed(by_size[16], recs)
                                 for b, recs in (("1", one_records), ("1_fast_forward", ff_records),
+                                                ("1_robot", robot_records),
                                                 *((str(k), v) for k, v in by_size.items() if k != 16))}
         if 16 in by_size else {},
         "commands": len(items)}
