@@ -97,3 +97,33 @@ def test_drafts_change_no_token(tiny, arena, prompts, gcd):
             want, got = plain.generate([p], grammar)[0], drafting.generate([p], grammar)[0]
             assert (got.token_ids, got.stopped, got.text) == (want.token_ids, want.stopped, want.text)
         assert drafting.timings.decode_steps <= plain.timings.decode_steps
+
+
+def test_growing_cache_holds_what_concatenation_holds():
+    """The decoder's cache layers write into spare room instead of concatenating; appends, a crop (drafts cut
+    back), rows leaving and a batch repeat leave the same keys and values as transformers' DynamicCache."""
+    from transformers import DynamicCache
+
+    from voiceplan.llm.decoding import growing
+
+    gen = torch.Generator().manual_seed(0)
+    kv = lambda b, n: (torch.randn(b, 3, n, 8, generator=gen), torch.randn(b, 3, n, 8, generator=gen))  # noqa: E731
+    k0, v0 = kv(1, 1)
+    plain = DynamicCache(ddp_cache_data=[(k0, v0)])
+    grown = growing(DynamicCache(ddp_cache_data=[(k0.clone(), v0.clone())]), room=4)
+    steps = [("update", kv(1, 5)), ("repeat", 3), ("update", kv(3, 1)), ("update", kv(3, 2)), ("crop", -2),
+             ("update", kv(3, 6)), ("select", torch.tensor([0, 2])), ("update", kv(2, 1))]
+    for what, arg in steps:
+        for cache in (plain, grown):
+            if what == "update":
+                k, v = cache.update(arg[0], arg[1], 0)
+            elif what == "repeat":
+                cache.batch_repeat_interleave(arg)
+            elif what == "crop":
+                cache.crop(arg)
+            else:
+                cache.batch_select_indices(arg)
+        assert torch.equal(plain.layers[0].keys, grown.layers[0].keys), what
+        assert torch.equal(plain.layers[0].values, grown.layers[0].values), what
+        assert plain.get_seq_length() == grown.get_seq_length()
+    assert type(grown.layers[0]).__name__ == "GrowingLayer"

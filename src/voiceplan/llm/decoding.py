@@ -15,6 +15,7 @@ the last few tokens in the prompt or the plan so far (a plan mostly copies names
 the retrieved examples' plans). One pass then scores every guessed position; the guesses are kept as long as
 each is the (grammar-masked) argmax of the position before it, and the cache is cut back to the last kept
 token. A pass of a few more tokens costs about what a pass of one does at batch 1 (the weights are read once).
+The KV cache's layers grow into spare room (`growing`) rather than by concatenation.
 """
 from __future__ import annotations
 
@@ -54,6 +55,64 @@ class Timings:
             setattr(self, name, getattr(self, name) + getattr(other, name))
 
 
+def _growing_layer_class() -> type:
+    """transformers' DynamicLayer with room to grow (built on first use: transformers loads lazily).
+
+    DynamicLayer appends with `torch.cat`, which copies the whole cache of every layer on every decode step (at
+    batch 16 and 850 cached tokens 0.17 ms a tensor, 10 ms a step over 30 layers' keys and values, measured
+    2026-12-21). This one writes the new positions into a buffer with spare room and hands out views of it;
+    where the base class replaced the tensors (a batch's rows selected or repeated) the next write
+    reallocates. `crop` keeps the view (the next write overwrites the cropped positions)."""
+    global _GrowingLayer
+    if _GrowingLayer is not None:
+        return _GrowingLayer
+    from transformers.cache_utils import DynamicLayer
+
+    class GrowingLayer(DynamicLayer):
+        room = 256
+
+        def update(self, key_states: torch.Tensor, value_states: torch.Tensor, *args: Any,
+                   **kwargs: Any) -> tuple[torch.Tensor, torch.Tensor]:
+            if not self.is_initialized:
+                self.lazy_initialization(key_states, value_states)
+            have, n = self.get_seq_length(), key_states.shape[-2]
+            kbuf = getattr(self, "_kbuf", None)
+            fits = (kbuf is not None and self.keys.numel() and self.keys.data_ptr() == kbuf.data_ptr()
+                    and kbuf.shape[0] == key_states.shape[0] and have + n <= kbuf.shape[-2])
+            if not fits:
+                b, h, _, d = key_states.shape
+                size = have + n + self.room
+                self._kbuf = key_states.new_empty((b, h, size, d))
+                self._vbuf = value_states.new_empty((b, h, size, value_states.shape[-1]))
+                if have:
+                    self._kbuf[:, :, :have] = self.keys
+                    self._vbuf[:, :, :have] = self.values
+            self._kbuf[:, :, have:have + n] = key_states
+            self._vbuf[:, :, have:have + n] = value_states
+            self.keys, self.values = self._kbuf[:, :, :have + n], self._vbuf[:, :, :have + n]
+            return self.keys, self.values
+
+    _GrowingLayer = GrowingLayer
+    return GrowingLayer
+
+
+_GrowingLayer: type | None = None
+
+
+def growing(cache: Any, room: int) -> Any:
+    """`cache` (a DynamicCache) with its plain layers turned into growing ones (same keys and values)."""
+    from transformers.cache_utils import DynamicLayer
+
+    cls = _growing_layer_class()
+    for i, layer in enumerate(cache.layers):
+        if type(layer) is DynamicLayer:
+            grown = cls.__new__(cls)
+            grown.__dict__.update(layer.__dict__)
+            grown.room = room
+            cache.layers[i] = grown
+    return cache
+
+
 def common_prefix(rows: Sequence[Sequence[int]]) -> int:
     """Length of the longest token prefix all rows share."""
     if not rows:
@@ -80,6 +139,7 @@ class Decoder:
     draft_tokens: int = 0                # batch 1: tokens guessed by prompt lookup and checked in one pass (0: off)
     draft_ngram: int = 3                 # the longest tail matched to find the guess (shorter ones after)
     min_prefix: int = 16                 # shorter shared prefixes are not worth a cache
+    growing_cache: bool = True           # write new positions into spare room instead of concatenating
     _prefixes: "OrderedDict[tuple[int, ...], Any]" = field(default_factory=OrderedDict, repr=False)
     timings: Timings = field(default_factory=Timings, repr=False)
     calls: list[tuple[int, float]] = field(default_factory=list, repr=False)  # (rows, seconds) per batch
@@ -152,6 +212,8 @@ class Decoder:
                 cache.batch_repeat_interleave(b)
         else:
             cache = DynamicCache(config=self.model.config)
+        if self.growing_cache:
+            cache = growing(cache, self.max_new_tokens + self.draft_tokens + 1)
         logits = self._forward(ids, mask, positions, cache).logits[:, -1, :].float()
         t = Timings(prefill_tokens=sum(len(s) for s in suffixes), prefix_reused=p * b)
         t.prefill_s = time.perf_counter() - start
