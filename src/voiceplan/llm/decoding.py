@@ -20,6 +20,7 @@ The KV cache's layers grow into spare room (`growing`) rather than by concatenat
 from __future__ import annotations
 
 import copy
+import functools
 import time
 from collections import OrderedDict
 from collections.abc import Sequence
@@ -55,6 +56,7 @@ class Timings:
             setattr(self, name, getattr(self, name) + getattr(other, name))
 
 
+@functools.cache
 def _growing_layer_class() -> type:
     """transformers' DynamicLayer with room to grow (built on first use: transformers loads lazily).
 
@@ -63,9 +65,6 @@ def _growing_layer_class() -> type:
     2026-12-21). This one writes the new positions into a buffer with spare room and hands out views of it;
     where the base class replaced the tensors (a batch's rows selected or repeated) the next write
     reallocates. `crop` keeps the view (the next write overwrites the cropped positions)."""
-    global _GrowingLayer
-    if _GrowingLayer is not None:
-        return _GrowingLayer
     from transformers.cache_utils import DynamicLayer
 
     class GrowingLayer(DynamicLayer):
@@ -92,11 +91,7 @@ def _growing_layer_class() -> type:
             self.keys, self.values = self._kbuf[:, :, :have + n], self._vbuf[:, :, :have + n]
             return self.keys, self.values
 
-    _GrowingLayer = GrowingLayer
     return GrowingLayer
-
-
-_GrowingLayer: type | None = None
 
 
 def growing(cache: Any, room: int) -> Any:
