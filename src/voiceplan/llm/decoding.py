@@ -234,21 +234,11 @@ class Decoder:
                 if tok in self.stop_ids:
                     stopped[row] = True
                     continue
-                generated[row].append(tok)
-                tokens = [tok]
-                if constraint is not None:
-                    g = time.perf_counter()
-                    more = constraint.consume(row, tok)
-                    if more and self.fast_forward and len(alive) == 1:
-                        forced = constraint.forced(row)
-                        for f in forced:
-                            more = constraint.consume(row, f)
-                        generated[row].extend(forced)
-                        tokens.extend(forced)
-                    t.grammar_s += time.perf_counter() - g
-                    if not more:            # the plan is complete: nothing but the end may follow
-                        stopped[row] = True
-                        continue
+                tokens, more = self._choose(constraint, row, tok, t, self.fast_forward and len(alive) == 1)
+                generated[row].extend(tokens)
+                if not more:                # the plan is complete: nothing but the end may follow
+                    stopped[row] = True
+                    continue
                 keep.append(k)
                 feed.append(tokens)
             t.decode_tokens += sum(len(f) for f in feed) + sum(1 for row in alive if stopped[row])
@@ -329,21 +319,29 @@ class Decoder:
             made += 1
             if tok in self.stop_ids:
                 return taken, [], True, made
-            seq = [tok]
-            if constraint is not None:
-                g = time.perf_counter()
-                more = constraint.consume(0, tok)
-                if more and self.fast_forward:
-                    forced = constraint.forced(0)
-                    for f in forced:
-                        more = constraint.consume(0, f)
-                    seq.extend(forced)
-                t.grammar_s += time.perf_counter() - g
-                if not more:                       # the plan is complete: nothing but the end may follow
-                    return taken, seq, True, made
+            seq, more = self._choose(constraint, 0, tok, t, self.fast_forward)
+            if not more:                           # the plan is complete: nothing but the end may follow
+                return taken, seq, True, made
             if made >= budget or draft[j:j + len(seq)] != seq:
                 return taken, seq, False, made
             taken.extend(seq)
+
+    @staticmethod
+    def _choose(constraint: Any, row: int, tok: int, t: Timings, forward_forced: bool) -> tuple[list[int], bool]:
+        """The tokens one choice adds to `row` (`tok`, then what the grammar forces after it when
+        `forward_forced`), and whether the grammar takes more; the one place a choice advances a row's grammar."""
+        if constraint is None:
+            return [tok], True
+        g = time.perf_counter()
+        tokens = [tok]
+        more = constraint.consume(row, tok)
+        if more and forward_forced:
+            forced = constraint.forced(row)
+            for f in forced:
+                more = constraint.consume(row, f)
+            tokens.extend(forced)
+        t.grammar_s += time.perf_counter() - g
+        return tokens, more
 
     def _draft(self, context: list[int], constraint: Any, limit: int) -> list[int]:
         """Prompt lookup: the tokens after the latest earlier occurrence of the context's last n tokens
