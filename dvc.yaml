@@ -1090,6 +1090,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/reporting/results.py
       - src/voiceplan/reporting/tables.py
+      - src/voiceplan/reporting/targets.yaml
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
       - src/voiceplan/tracking/__init__.py

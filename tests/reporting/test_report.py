@@ -104,6 +104,13 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
         assert ours["sr_llm_wer_03"].ours == pytest.approx(0.5)
         assert ours["sr_or_empty_min"].ours == 1.0
         assert "The LLM rows are not yet produced" not in text
+        # the project's targets (targets.yaml): met, within the interval (n = 20 cannot tell), missed, not yet
+        bar = saved["targets"]
+        assert bar["sr_gpsr2024_seen_clean"] == {"target": 0.7, "ours": 0.75, "n": 20, "status": "met"}
+        assert bar["sr_alfred_valid_seen"]["status"] == "within the interval"
+        assert bar["ambition_gpsr2024"]["status"] == "missed" and bar["ambition_gpsr2024"]["n"] == 40
+        assert bar["empty_wer_1"]["status"] is None and bar["empty_wer_1"]["ours"] is None
+        assert "## Our targets for the shipped planner" in text and "| SR ALFRED valid seen | 55.0 % | 50.0 %" in text
         assert "| llm operator_gpsr2018 | 24 | 0.375 [0.21, 0.57] |" in text
         assert "| rule operator_gpsr2018 | 317 | 0.114 [0.08, 0.15] |" in text
         rows = json.loads((first / "plots" / "fig5_ablation.json").read_text())

@@ -10,7 +10,7 @@ from omegaconf import DictConfig
 
 from voiceplan.io import write_json
 from voiceplan.reporting.measured import Measured
-from voiceplan.reporting.paper import comparisons, load_paper
+from voiceplan.reporting.paper import TARGETS, comparisons, load_paper, targets
 from voiceplan.reporting.paper_figures import ablation, generalization, wer_sweep
 from voiceplan.reporting.planner_tables import write_operator_table, write_planner_report
 from voiceplan.reporting.results import write_results
@@ -43,15 +43,19 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     write_operator_table(measured, list(cfg.eval.operator_splits), reports / "tables" / "operator.md")
     paper = load_paper()
     compared = comparisons(measured, paper)
+    ours_against_targets = targets(measured, load_paper(TARGETS))
     # ours beside the paper's as a metrics file (`dvc metrics show`, MLflow backfill); None: not produced yet
     write_json(reports / "metrics" / "paper_comparison.json",
                {c.name: {"paper": c.paper, "ours": c.ours, "n": sum(c.n),
                          "ci95": [round(c.interval.low, 4), round(c.interval.high, 4)] if c.interval else None,
-                         "verdict": c.verdict} for c in compared})
+                         "verdict": c.verdict} for c in compared}
+               | {"targets": {c.name: {"target": c.paper, "ours": c.ours, "n": sum(c.n), "status": c.verdict}
+                              for c in ours_against_targets}})
     results = write_results(reports / "results.md", compared, measured, {k: rows for k, (_, rows) in drawn.items()},
                             model=model, profile=profile, paper_model=paper["model"],
                             figure_paths={k: png for k, (png, _) in drawn.items()},
-                            clean_splits=list(cfg.eval.splits), operator_splits=list(cfg.eval.operator_splits))
+                            clean_splits=list(cfg.eval.splits), operator_splits=list(cfg.eval.operator_splits),
+                            targets=ours_against_targets, targets_source=load_paper(TARGETS)["source"])
     return {"comparisons": compared, "figures": [*(png for png, _ in drawn.values()), baseline_figure],
             "results": results}
 

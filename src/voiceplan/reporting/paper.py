@@ -1,6 +1,7 @@
 """The paper's reported numbers (paper_results.yaml, typed once with citations) and ours beside them."""
 from __future__ import annotations
 
+import dataclasses
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -11,10 +12,21 @@ from voiceplan.reporting.intervals import Interval, difference, verdict, wilson
 from voiceplan.reporting.measured import Measured
 
 PAPER_RESULTS = Path(__file__).with_name("paper_results.yaml")
+TARGETS = Path(__file__).with_name("targets.yaml")     # the project's bar (issue 19), in the same form
 
 
 def load_paper(path: str | Path = PAPER_RESULTS) -> dict[str, Any]:
     return yaml.safe_load(Path(path).read_text(encoding="utf-8"))
+
+
+def target_status(c: "Comparison") -> str | None:
+    """A target's verdict: `met` (ours at or above it), `within the interval` (below it, the target inside our
+    95 % interval: the sample cannot tell) or `missed`; None while ours is not produced."""
+    if c.ours is None or c.interval is None:
+        return None
+    if c.ours >= c.paper:
+        return "met"
+    return "within the interval" if c.interval.high >= c.paper else "missed"
 
 
 @dataclass
@@ -32,8 +44,13 @@ class Comparison:
     verdict: str | None = None         # reproduced / reproduced (ours higher) / not reproduced
 
 
+TRAINED = "trained"    # a claim's `adaptation: trained`: the trained default (conf `adaptation`), whichever it is
+
+
 def _split_values(spec: dict[str, Any], measured: Measured) -> tuple[list[float], list[int], str | None]:
     metric, source = spec["metric"], spec["source"]
+    if spec.get("adaptation") == TRAINED:
+        spec = {**spec, "adaptation": str(measured.trained)}
     values, sizes = [], []
     for split in spec["splits"]:
         if source in ("llm", "rule"):
@@ -73,7 +90,7 @@ def compare(claim_name: str, claim: dict[str, Any], measured: Measured) -> Compa
         else:
             raise ValueError(f"paper_results.yaml: claim {claim_name}: unknown reduce {reduce!r}")
     paper = float(claim["value"])
-    return Comparison(claim_name, claim["label"], paper, bool(claim.get("approx")), claim["cite"],
+    return Comparison(claim_name, claim["label"], paper, bool(claim.get("approx")), claim.get("cite", ""),
                       ours, sizes, missing, claim.get("unit", "%"), interval,
                       verdict(paper, interval, claim.get("direction", "higher")) if interval else None)
 
@@ -81,3 +98,10 @@ def compare(claim_name: str, claim: dict[str, Any], measured: Measured) -> Compa
 def comparisons(measured: Measured, paper: dict[str, Any] | None = None) -> list[Comparison]:
     paper = paper or load_paper()
     return [compare(name, claim, measured) for name, claim in paper["claims"].items()]
+
+
+def targets(measured: Measured, spec: dict[str, Any] | None = None) -> list[Comparison]:
+    """Our values against the project's targets (targets.yaml); `verdict` holds target_status."""
+    spec = spec or load_paper(TARGETS)
+    return [dataclasses.replace(c, verdict=target_status(c))
+            for c in (compare(name, claim, measured) for name, claim in spec["claims"].items())]

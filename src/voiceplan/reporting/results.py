@@ -45,9 +45,9 @@ def _sources(files: Sequence[str]) -> str:
     return ", ".join(f"`{k}`" + (f" ({n} points)" if n > 1 else "") for k, n in shown.items())
 
 
-def _comparison_table(rows: Sequence[Comparison]) -> str:
-    lines = ["| result | paper | ours [95 % interval] | n (per split) | verdict | paper's statement |",
-             "|---|---|---|---|---|---|"]
+def _comparison_table(rows: Sequence[Comparison], reference: str = "paper", statement: bool = True) -> str:
+    head = f"| result | {reference} | ours [95 % interval] | n (per split) | verdict |" + (" paper's statement |" if statement else "")
+    lines = [head, "|---|---|---|---|---|" + ("---|" if statement else "")]
     for c in rows:
         paper = ("≈ " if c.approx else "") + _pct(c.paper, c.unit)
         if c.ours is None:
@@ -55,7 +55,8 @@ def _comparison_table(rows: Sequence[Comparison]) -> str:
         else:
             ours = _pct(c.ours, c.unit) + (f" {c.interval.text(100, 1)}" if c.interval else "")
             verdict = c.verdict or "-"
-        lines.append(f"| {c.label} | {paper} | {ours} | {' / '.join(map(str, c.n)) or '-'} | {verdict} | {c.cite} |")
+        lines.append(f"| {c.label} | {paper} | {ours} | {' / '.join(map(str, c.n)) or '-'} | {verdict} |"
+                     + (f" {c.cite} |" if statement else ""))
     return "\n".join(lines) + "\n"
 
 
@@ -74,7 +75,8 @@ def with_intervals(rows: Mapping[str, Mapping[str, Any]], rates: Sequence[str]) 
 def write_results(path: str | Path, comparisons: Sequence[Comparison], measured: Measured,
                   figures: Mapping[str, Sequence[Mapping[str, Any]]], *, model: str, profile: str,
                   paper_model: str, figure_paths: Mapping[str, Path], clean_splits: Sequence[str],
-                  operator_splits: Sequence[str]) -> Path:
+                  operator_splits: Sequence[str], targets: Sequence[Comparison] = (),
+                  targets_source: str = "") -> Path:
     """Every number here comes from `measured` (files the pipeline wrote) or the paper's data file; the
     splits give the order of the sample sizes and the operator rows."""
     # the day only: a rerun on the same machine and day writes the same bytes (DVC sees no change)
@@ -98,6 +100,12 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
               "Each rate carries its 95 % Wilson interval (a drop: Newcombe's interval of a difference); a claim is "
               "reproduced when the paper's value lies inside our interval or, where higher is better, below it "
               "(`voiceplan.reporting.intervals`).\n", _comparison_table(comparisons)]
+    if targets:
+        parts += ["\n## Our targets for the shipped planner\n",
+                  f"From {targets_source} (`src/voiceplan/reporting/targets.yaml`): *met* when ours is at or above "
+                  "the target, *within the interval* when below it but the target lies inside our 95 % interval "
+                  "(the sample cannot tell), else *missed*.\n",
+                  _comparison_table(targets, reference="target", statement=False)]
     columns = {"fig3": ["n", "sr", "gc", "ec"], "fig4": ["n", "sr", "ec", "empty", "sr_or_empty"],
                "fig5": ["n", "sr", "ec", "invalid"]}
     titles = {"fig3": "Fig. 3: seen vs unseen", "fig4": "Fig. 4: under simulated ASR errors",
