@@ -698,7 +698,8 @@ stages:
       - data.operator.eval_splits
       - data.operator.train
     outs:
-      - ${train.out_dir}
+      - ${train.out_dir}:       # the shipped adapter: committed in git (README)
+          cache: false
       - reports/plots/train_curve.json:
           cache: false
       - reports/figures/train_curve.png:

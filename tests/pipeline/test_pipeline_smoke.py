@@ -110,8 +110,18 @@ def test_smoke_repro_prepares_trains_and_evaluates_the_llm(smoke_repo):
     assert train["trained"] and train["steps"] == params["train"]["max_steps"] and train["evaluations"] >= 1
     assert 0.0 <= train["best_dev_action_success"] <= 1.0
     adapter = repo / params["train"]["out_dir"]
-    assert (adapter / "adapter_config.json").exists()
-    assert json.loads((adapter / "training.json").read_text())["curve"]
+    # the adapter as it ships (committed in git): peft's config, bf16 weights and the run's record, nothing else
+    assert sorted(p.name for p in adapter.iterdir()) == ["adapter_config.json", "adapter_model.safetensors",
+                                                          "training.json"]
+    from safetensors.torch import load_file
+    import torch
+
+    weights = load_file(str(adapter / "adapter_model.safetensors"))
+    assert weights and {t.dtype for t in weights.values()} == {torch.bfloat16}
+    record = json.loads((adapter / "training.json").read_text())
+    assert record["curve"] and record["adapter_dtype"] == "bfloat16"
+    assert record["epochs"] == round(record["examples_seen"] / record["train_examples"], 4)
+    assert len(record["train_data_sha256"]) == 64 and record["git_revision"] and record["machine"]["cpu_model"]
     assert (repo / "reports/figures/train_curve.png").stat().st_size > 0
     assert (repo / params["train"]["work_dir"]).is_dir()          # resumable state, outside the DVC outs
     sizes = params["profile"]["sizes"]["llm_eval"]
