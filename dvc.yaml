@@ -780,7 +780,8 @@ stages:
       - eval.operator_splits
       - limits
     outs:
-      - data/plans/llm-${item.adaptation}/${item.split}-wer_0.0.jsonl
+      - data/plans/llm-${item.adaptation}/${item.split}-wer_0.0.jsonl:
+          cache: false
     metrics:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_0.0.json:
           cache: false
@@ -852,9 +853,84 @@ stages:
       - eval.operator_splits
       - limits
     outs:
-      - data/plans/llm-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
+      - data/plans/llm-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl:
+          cache: false
     metrics:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_${item.wer}.json:
+          cache: false
+
+  # Fig. 5's other rows of the trained adapter (eval.ablation_adaptations: without the grammar, without the
+  # retrieved examples), at WER 0 only: evaluate_trained sweeps every WER level for eval.trained_adaptations.
+  evaluate_trained_ablation:
+    matrix:
+      adaptation: ${eval.ablation_adaptations}
+      split: ${noise.eval_splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=llm eval.adaptation=${item.adaptation}
+      eval.split=${item.split} eval.wer=0.0
+    deps:
+      - stages/evaluate.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/pipeline/llm_planning.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim/__init__.py
+      - src/voiceplan/sim/compile.py
+      - src/voiceplan/sim/executor.py
+      - src/voiceplan/sim/field_rules.py
+      - src/voiceplan/sim/field_rules.yaml
+      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/metrics.py
+      - src/voiceplan/sim/net.py
+      - src/voiceplan/sim/refs.py
+      - src/voiceplan/sim/vocabulary.py
+      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - conf/adaptation/${item.adaptation}.yaml
+      - data/noisy/${item.split}/wer_0.0.jsonl
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - model
+      - prompt
+      - decoding
+      - eval.out_dir
+      - eval.plans_dir
+      - eval.family_task_types
+      - train.out_dir
+      - eval.llm_sample.wer
+      - eval.operator_splits
+      - limits
+    outs:
+      - data/plans/llm-${item.adaptation}/${item.split}-wer_0.0.jsonl:
+          cache: false
+    metrics:
+      - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_0.0.json:
           cache: false
 
   evaluate_trained_clean:
@@ -924,7 +1000,8 @@ stages:
       - eval.operator_splits
       - limits
     outs:
-      - data/plans/llm-${adaptation.name}/${item.split}-clean.jsonl
+      - data/plans/llm-${adaptation.name}/${item.split}-clean.jsonl:
+          cache: false
     metrics:
       - reports/metrics/eval/llm-${adaptation.name}/${item.split}-clean.json:
           cache: false
@@ -995,7 +1072,8 @@ stages:
       - eval.operator_splits
       - limits
     outs:
-      - data/plans/llm-${adaptation.name}/${item.split}-clean.jsonl
+      - data/plans/llm-${adaptation.name}/${item.split}-clean.jsonl:
+          cache: false
     metrics:
       - reports/metrics/eval/llm-${adaptation.name}/${item.split}-clean.json:
           cache: false
@@ -1064,7 +1142,8 @@ stages:
       - train.out_dir
       - limits
     outs:
-      - data/plans/llm-${item.adaptation}/${item.split}-spoken.jsonl
+      - data/plans/llm-${item.adaptation}/${item.split}-spoken.jsonl:
+          cache: false
     metrics:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-spoken.json:
           cache: false

@@ -1039,6 +1039,9 @@ eval:
   trained_adaptations:
   - lora
   - lora_gcd
+  ablation_adaptations:
+  - lora_fewshot
+  - lora_fewshot_gcd
   spoken_adaptations:
   - lora_gcd
   adaptation: lora_gcd
@@ -1067,10 +1070,12 @@ report:
   adaptations:
   - none
   - gcd
-  - lora
-  - lora_gcd
   - fewshot
   - fewshot_gcd
+  - lora
+  - lora_gcd
+  - lora_fewshot
+  - lora_fewshot_gcd
   baseline:
     planner: rule
     adaptation: none

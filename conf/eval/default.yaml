@@ -11,6 +11,7 @@ family_task_types: ${splits.operator}   # splits whose task types are reported a
 planner: rule                    # rule (the rule-based parser) | llm (the LLM planner, with `eval.adaptation`)
 untrained_adaptations: [none, gcd, fewshot, fewshot_gcd]   # dvc.yaml's evaluate_untrained matrix (WER 0)
 trained_adaptations: [lora, lora_gcd]                      # evaluate_trained: the adapter, every WER level
+ablation_adaptations: [lora_fewshot, lora_fewshot_gcd]     # evaluate_trained_ablation: the adapter's other Fig. 5 rows (WER 0)
 spoken_adaptations: [lora_gcd]                             # evaluate_spoken: the spoken sample (Fig. 4's star)
 adaptation: ${adaptation.name}   # by name (conf/adaptation/<name>.yaml), so dvc.yaml's matrix can set it
 split: gpsr2024_seen

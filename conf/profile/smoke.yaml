@@ -50,3 +50,4 @@ eval:
   operator_splits: [operator_robocup2024]
   untrained_adaptations: [none, fewshot_gcd]   # one point without and one with GCD (+ retrieval)
   trained_adaptations: [lora_gcd]
+  ablation_adaptations: [lora_fewshot_gcd]

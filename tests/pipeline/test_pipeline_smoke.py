@@ -146,6 +146,8 @@ def test_smoke_repro_runs_the_llm_matrices_and_the_operator_llm(smoke_repo):
                 for s in params["noise"]["eval_splits"]]
     expected += [("evaluate_trained", a, s, w) for a in evaluation["trained_adaptations"]
                  for s in params["noise"]["eval_splits"] for w in params["noise"]["wer_levels"]]
+    expected += [("evaluate_trained_ablation", a, s, 0.0) for a in evaluation["ablation_adaptations"]
+                 for s in params["noise"]["eval_splits"]]
     for stage, adaptation, split, wer in expected:
         assert f"{stage}@{adaptation}-{split}-{wer}" in locked or f"{stage}@{adaptation}-{split}" in locked
         point = json.loads((repo / evaluation["out_dir"] / f"llm-{adaptation}" / f"{split}-wer_{wer:.1f}.json")

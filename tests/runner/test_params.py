@@ -11,7 +11,7 @@ def test_committed_params_match_conf(root):
     assert compose_params() == committed, "params.yaml is stale: run `make params` and commit it"
 
 
-@pytest.mark.parametrize("profile", ["smoke", "quick", "cpu_full", "paper"])
+@pytest.mark.parametrize("profile", ["smoke", "quick", "cpu_full", "full", "paper"])
 def test_every_profile_composes(root, profile):
     GlobalHydra.instance().clear()
     with initialize_config_dir(str(root / "conf"), version_base=None):
@@ -48,3 +48,29 @@ def test_dvc_stage_params_exist_in_params(root):
             for part in key.split("."):
                 assert part in node, f"stage {name} tracks missing param {key}"
                 node = node[part]
+
+
+def test_profile_full_evaluates_at_full_size(root):
+    """Profile full (the recipe of the default adapter, issue 19) scores it on samples that can tell: every clean
+    command of gpsr2024 and ALFRED's validation splits, at least 100 per split at every WER level and for every
+    adaptation, every operator command and 100 spoken commands; its WER sweep is the default adaptation's."""
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+    from omegaconf import OmegaConf
+
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(str(root / "conf"), version_base=None):
+        params = OmegaConf.to_container(compose("config", overrides=["profile=full"]), resolve=True)
+    GlobalHydra.instance().clear()
+    assert params["profile"]["name"] == "full" and params["train"]["budget_minutes"] is None
+    evaluation, sizes = params["eval"], params["profile"]["sizes"]
+    assert params["adaptation"]["name"] in evaluation["trained_adaptations"]     # Fig. 4's sweep is the default's
+    assert evaluation["llm_sample"]["wer"] >= 100 and evaluation["llm_sample"]["operator"] is None
+    for split in ("gpsr2024_seen", "gpsr2024_unseen", "alfred_valid_seen", "alfred_valid_unseen"):
+        assert evaluation["llm_sample"]["clean"][split] is None, split       # null: all
+    assert all(n is None or n >= 100 for n in evaluation["llm_sample"]["clean"].values())
+    assert sizes["spoken_per_split"] >= 100
+    rows = set(params["report"]["adaptations"])
+    measured = (set(evaluation["untrained_adaptations"]) | set(evaluation["trained_adaptations"])
+                | set(evaluation["ablation_adaptations"]))
+    assert rows == measured, "every Fig. 5 row is measured by a matrix, and every measured adaptation drawn"

@@ -9,7 +9,8 @@
 # How ours is computed (`ours`):
 #   source:  llm (the trained default adaptation, LoRA + GCD, on each split's clean commands:
 #            reports/metrics/eval/llm-<adaptation>/<split>-clean.json) | rule (rule-none/<split>-clean.json)
-#            | eval (reports/metrics/eval/<planner>-<adaptation>/<split>-wer_<level>.json)
+#            | eval (reports/metrics/eval/<planner>-<adaptation>/<split>-wer_<level>.json; `adaptation: trained` is
+#            the trained default, conf `adaptation`: LoRA + GCD, retrieval-tuned in profile full)
 #   reduce:  mean (over `splits`) | drop (splits[0] - splits[1]) | min (over splits and every WER level)
 # How the verdict reads our 95 % interval (voiceplan.reporting.intervals.verdict), `direction`:
 #   higher (default): reproduced when the paper's value is inside our interval or below it (we do better);
@@ -50,7 +51,7 @@ claims:
     value: 0.65
     approx: true
     cite: "Sec. VI.C, Fig. 4: 'maintaining a success rate of approximately 65% with a WER of 30%'"
-    ours: {source: eval, planner: llm, adaptation: lora_gcd, wer: 0.3, metric: sr, reduce: mean,
+    ours: {source: eval, planner: llm, adaptation: trained, wer: 0.3, metric: sr, reduce: mean,
            splits: [gpsr2024_seen, gpsr2024_unseen]}
   sr_rule_clean:
     label: SR of the rule-based approach without ASR errors
@@ -73,7 +74,7 @@ claims:
     approx: false
     bound: lower
     cite: "Sec. VI.C, Fig. 4: 'execution success and empty plans should sum to 100%. The results show this combined metric never falls below 70%'"
-    ours: {source: eval, planner: llm, adaptation: lora_gcd, metric: sr_or_empty, reduce: min,
+    ours: {source: eval, planner: llm, adaptation: trained, metric: sr_or_empty, reduce: min,
            splits: [gpsr2024_seen, gpsr2024_unseen]}
   sr_untrained:
     label: SR of the untrained model, with or without GCD (near zero)
