@@ -12,7 +12,6 @@ import pytest
 import yaml
 
 SHIPPED = {"adapter_config.json", "adapter_model.safetensors", "training.json"}
-ROOT = Path(__file__).resolve().parents[1]
 
 
 def _tracked(root: Path) -> list[str]:
@@ -21,9 +20,12 @@ def _tracked(root: Path) -> list[str]:
                           check=True).stdout.split()
 
 
-# until the full run's adapter is final and committed (issue 19: the run is resumed across sittings), the
-# default profile is quick, which trains its adapter on make repro; from that commit on these tests hold
-pytestmark = pytest.mark.skipif(not _tracked(ROOT), reason="no trained adapter committed yet (issue 19)")
+@pytest.fixture(autouse=True)
+def _adapter_committed(root: Path) -> None:
+    """Until the full run's adapter is final and committed (issue 19: the run is resumed across sittings), the
+    default profile is quick, which trains its adapter on make repro; from that commit on these tests hold."""
+    if not _tracked(root):
+        pytest.skip("no trained adapter committed yet (issue 19)")
 
 
 def _dvc(root: Path, *args: str) -> str:

@@ -43,7 +43,8 @@ def build(cfg: DictConfig) -> dict[str, Any]:
     write_operator_table(measured, list(cfg.eval.operator_splits), reports / "tables" / "operator.md")
     paper = load_paper()
     compared = comparisons(measured, paper)
-    ours_against_targets = targets(measured, load_paper(TARGETS))
+    bar = load_paper(TARGETS)
+    ours_against_targets = targets(measured, bar)
     # ours beside the paper's as a metrics file (`dvc metrics show`, MLflow backfill); None: not produced yet
     write_json(reports / "metrics" / "paper_comparison.json",
                {c.name: {"paper": c.paper, "ours": c.ours, "n": sum(c.n),
@@ -55,7 +56,7 @@ def build(cfg: DictConfig) -> dict[str, Any]:
                             model=model, profile=profile, paper_model=paper["model"],
                             figure_paths={k: png for k, (png, _) in drawn.items()},
                             clean_splits=list(cfg.eval.splits), operator_splits=list(cfg.eval.operator_splits),
-                            targets=ours_against_targets, targets_source=load_paper(TARGETS)["source"])
+                            targets=ours_against_targets, targets_source=bar["source"])
     return {"comparisons": compared, "figures": [*(png for png, _ in drawn.values()), baseline_figure],
             "results": results}
 

@@ -21,9 +21,6 @@ from voiceplan.runner.stage import StageError
 from voiceplan.tracking.mlflow_run import git_revision, tracked_run
 
 TRAINING_FILE = "training.json"
-# what of a kept checkpoint ships: peft's config and weights (the tokenizer is the base model's, peft's
-# README a generated card): about 10 MB in bf16 for SmolLM2-135M at r 16
-ADAPTER_FILES = ("adapter_config.json", "adapter_model.safetensors")
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
@@ -82,7 +79,8 @@ def _write_outputs(cfg: DictConfig, out_dir: Path, reports: Path, summary: Mappi
 def publish_adapter(checkpoint: Path, target: Path) -> None:
     """Write the kept checkpoint's adapter into `target` as it ships: its config, and its weights in bf16
     (the weights train in fp32; the planner merges them into bf16 weights, or upcasts them on an fp32 CPU, so
-    bf16 halves the committed file and changes no plan beyond rounding)."""
+    bf16 halves the committed file and changes no plan beyond rounding). Nothing else of the checkpoint: the
+    tokenizer is the base model's, peft's README a generated card; about 10 MB for SmolLM2-135M at r 16."""
     import shutil
 
     import torch
