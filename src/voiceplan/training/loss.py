@@ -43,8 +43,9 @@ def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int) -> tuple[Any,
     """The decoder's last hidden states from position `prefix` on (all positions when `prefix` is 0).
 
     With a prefix, it is run once at batch 1 and its KV cache repeated to the batch; the rows' own tokens
-    attend to it as they would to their own copy. The gradient flows back through the repeated cache into
-    the prefix's LoRA activations, so loss and gradients equal the whole-example computation (a test checks).
+    attend to it as they would to their own copy (as plain causal attention: training.prefix_attention). The
+    gradient flows back through the repeated cache into the prefix's LoRA activations, so loss and gradients
+    equal the whole-example computation (a test checks).
     """
     import torch
 
@@ -53,6 +54,8 @@ def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int) -> tuple[Any,
         return body(input_ids=ids, attention_mask=mask, use_cache=False).last_hidden_state, 0
     from transformers import DynamicCache
 
+    from voiceplan.training.prefix_attention import prefix_causal_attention
+
     rows, width = ids.shape
     cache = DynamicCache(config=body.config)
     body(input_ids=ids[:1, :prefix], cache=cache, use_cache=True)
@@ -60,8 +63,9 @@ def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int) -> tuple[Any,
     positions = torch.arange(prefix, width, device=ids.device).expand(rows, -1)
     if mask is None:
         mask = torch.ones_like(ids)
-    hidden = body(input_ids=ids[:, prefix:], attention_mask=mask, position_ids=positions, cache=cache,
-                  use_cache=True).last_hidden_state
+    with prefix_causal_attention(body, mask):   # right-padded rows after the prefix: plain causal attention
+        hidden = body(input_ids=ids[:, prefix:], attention_mask=mask, position_ids=positions, cache=cache,
+                      use_cache=True).last_hidden_state
     return hidden, prefix
 
 
