@@ -19,6 +19,7 @@ from typing import Any
 
 from voiceplan.training.callback import STATE_FILE, ActionSuccessCallback, EarlyStoppingState
 from voiceplan.training.checkpoints import last_checkpoint
+from voiceplan.training.memory import ReleaseMemoryCallback
 
 log = logging.getLogger("voiceplan.training")
 
@@ -203,7 +204,7 @@ def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: Train
         train_dataset=Dataset.from_list([{"prompt": r["prompt"], "completion": r["completion"]} for r in records]),
         processing_class=loaded.tokenizer,
         peft_config=lora_config(spec),
-        callbacks=[callback],
+        callbacks=[callback, ReleaseMemoryCallback()],
     )
     trainable = sum(p.numel() for p in trainer.model.parameters() if p.requires_grad)
     started = time.monotonic()
