@@ -101,9 +101,11 @@ def test_one_row_shares_nothing(shared_batch):
     assert shared_prefix_length(one["input_ids"], one["labels"], one["attention_mask"]) == 0
 
 
-def test_shared_prefix_gives_the_same_loss_and_lora_gradients(tiny, shared_batch):
+@pytest.mark.parametrize("causal", [True, False], ids=["causal_attention", "explicit_mask"])
+def test_shared_prefix_gives_the_same_loss_and_lora_gradients(tiny, shared_batch, causal):
     """The prefix run once and its KV cache repeated to the batch: same loss, same LoRA gradients (the
-    gradient flows back through the repeated cache into the prefix's activations)."""
+    gradient flows back through the repeated cache into the prefix's activations), with the rows' pass as
+    plain causal attention (the default) or with transformers' explicit mask (the benchmark's earlier row)."""
     import torch
     from peft import LoraConfig, get_peft_model
 
@@ -114,7 +116,8 @@ def test_shared_prefix_gives_the_same_loss_and_lora_gradients(tiny, shared_batch
 
     def run(share: bool):
         model.zero_grad()
-        loss, count, _ = completion_loss(model, shared_batch, share_prefix=share, min_prefix=1)
+        loss, count, _ = completion_loss(model, shared_batch, share_prefix=share, min_prefix=1,
+                                         causal_prefix=causal)
         loss.backward()
         grads = {n: p.grad.detach().clone() for n, p in model.named_parameters() if p.requires_grad}
         return float(loss.detach()), int(count), grads

@@ -6,7 +6,7 @@ on one machine, for a few optimizer steps of the same number of examples; the fi
 and are not timed. It starts from the plain trl path (SFTTrainer's own loss, fp32: what trl runs on a CPU), then the
 project's previous path (voiceplan.training.loss, fp32, batch 2 x 4 accumulation), then adds one lever at a
 time: bf16 autocast, the shared prefix (voiceplan.training.batching), one micro-batch of 8 instead of 2 x 4,
-one thread. Model FLOPs are counted on the tokens each variant actually computes (the shared prefix once,
+the rows' pass after the prefix as plain causal attention (voiceplan.training.prefix_attention), one thread. Model FLOPs are counted on the tokens each variant actually computes (the shared prefix once,
 padding included), as 2 (forward) + 2 (input gradients) FLOPs per weight and token for the frozen linear
 layers, the LM head on the positions the variant projects, and the attention scores; they are reported as a
 share of the GEMM rate measured in the same run at the model's shape. A fixed batch checks that the variants
@@ -25,11 +25,13 @@ import torch
 
 # (name, what changes from the previous row); each row inherits the one above it
 VARIANTS: tuple[tuple[str, dict[str, Any]], ...] = (
-    ("trl_plain", {"trainer": "trl", "dtype": "fp32", "share_prefix": False, "batch_size": 2, "grad_accum": 4}),
+    ("trl_plain", {"trainer": "trl", "dtype": "fp32", "share_prefix": False, "batch_size": 2, "grad_accum": 4,
+                   "causal_prefix": False}),
     ("previous_path", {"trainer": "ours"}),
     ("+bf16_autocast", {"dtype": "bf16"}),
     ("+shared_prefix", {"share_prefix": True}),
     ("+micro_batch_8", {"batch_size": 8, "grad_accum": 1}),
+    ("+causal_prefix_attention", {"causal_prefix": True}),
     ("+one_thread", {"threads": 1}),
 )
 GEMM_SHAPE = (600, 576, 1536)
@@ -140,6 +142,7 @@ def _run_variant(settings: Mapping[str, Any], model_cfg: Mapping[str, Any], reco
     if ours:
         cls = _counting(completion_loss_trainer(), own_loss=True)
         kwargs.update(autocast_dtype=torch.bfloat16 if bf16 else None, batch_seed=seed,
+                      causal_prefix=bool(settings["causal_prefix"]),
                       prefix_groups=[r["group"] for r in records] if spec.share_prefix else None)
     else:
         cls = _counting(SFTTrainer, own_loss=False)
@@ -191,9 +194,11 @@ def fixed_batch_losses(model_cfg: Mapping[str, Any], records: list[dict[str, str
     with torch.no_grad():
         out["trl_fp32"] = float(model(**batch).loss)
         for dtype, name in ((None, "fp32"), (torch.bfloat16, "bf16")):
-            for share in (False, True):
-                loss, _, _ = completion_loss(model, batch, autocast_dtype=dtype, share_prefix=share)
-                out[f"ours_{name}{'_shared_prefix' if share else ''}"] = float(loss)
+            for share, causal in ((False, False), (True, False), (True, True)):
+                loss, _, _ = completion_loss(model, batch, autocast_dtype=dtype, share_prefix=share,
+                                             causal_prefix=causal)
+                suffix = ("_shared_prefix" if share else "") + ("_causal" if causal else "")
+                out[f"ours_{name}{suffix}"] = float(loss)
     return {k: round(v, 6) for k, v in out.items()}
 
 

@@ -14,6 +14,7 @@ the accumulated batch divided by their count, `num_items_in_batch`).
 """
 from __future__ import annotations
 
+from contextlib import nullcontext
 from typing import Any
 
 IGNORE = -100
@@ -39,13 +40,14 @@ def shared_prefix_length(input_ids: Any, labels: Any, attention_mask: Any = None
     return max(0, min(common, first_label - 1))
 
 
-def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int) -> tuple[Any, int]:
+def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int, causal: bool = True) -> tuple[Any, int]:
     """The decoder's last hidden states from position `prefix` on (all positions when `prefix` is 0).
 
     With a prefix, it is run once at batch 1 and its KV cache repeated to the batch; the rows' own tokens
     attend to it as they would to their own copy (as plain causal attention: training.prefix_attention). The
     gradient flows back through the repeated cache into the prefix's LoRA activations, so loss and gradients
-    equal the whole-example computation (a test checks).
+    equal the whole-example computation (a test checks). `causal=False`: SDPA with transformers' explicit
+    mask instead (the path before, kept for the training benchmark's row by row comparison).
     """
     import torch
 
@@ -63,7 +65,8 @@ def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int) -> tuple[Any,
     positions = torch.arange(prefix, width, device=ids.device).expand(rows, -1)
     if mask is None:
         mask = torch.ones_like(ids)
-    with prefix_causal_attention(body, mask):   # right-padded rows after the prefix: plain causal attention
+    plain = prefix_causal_attention(body, mask) if causal else nullcontext()
+    with plain:   # right-padded rows after the prefix: plain causal attention
         hidden = body(input_ids=ids[:, prefix:], attention_mask=mask, position_ids=positions, cache=cache,
                       use_cache=True).last_hidden_state
     return hidden, prefix
@@ -71,12 +74,13 @@ def _hidden_states(body: Any, inputs: dict[str, Any], prefix: int) -> tuple[Any,
 
 def completion_loss(model: Any, inputs: dict[str, Any], *, autocast_dtype: Any = None,
                     num_items_in_batch: Any = None, share_prefix: bool = False,
-                    min_prefix: int = 16) -> tuple[Any, Any, Any]:
+                    min_prefix: int = 16, causal_prefix: bool = True) -> tuple[Any, Any, Any]:
     """(loss, number of scored tokens, number predicted right) for a causal LM (peft-wrapped or not).
 
     `labels` follow transformers' convention: IGNORE (-100) where no loss is taken; position t's hidden state
     predicts label t + 1. `share_prefix`: the tokens every row shares before its plan are computed once
-    (shared_prefix_length; shorter than `min_prefix` tokens: not worth it).
+    (shared_prefix_length; shorter than `min_prefix` tokens: not worth it); `causal_prefix`: the rows' pass
+    after it as plain causal attention (training.prefix_attention), else with the explicit mask.
     """
     import torch
     import torch.nn.functional as F
@@ -91,7 +95,7 @@ def completion_loss(model: Any, inputs: dict[str, Any], *, autocast_dtype: Any =
     if prefix < min_prefix:
         prefix = 0
     with autocast(autocast_dtype, device_type):
-        hidden, start = _hidden_states(body, inputs, prefix)
+        hidden, start = _hidden_states(body, inputs, prefix, causal=causal_prefix)
         targets = labels[:, start + 1:]
         scored = targets != IGNORE
         logits = head(hidden[:, :-1][scored])
@@ -117,11 +121,12 @@ def completion_loss_trainer() -> type:
         """
 
         def __init__(self, *args: Any, autocast_dtype: Any = None, prefix_groups: Any = None,
-                     batch_seed: int = 0, **kwargs: Any) -> None:
+                     batch_seed: int = 0, causal_prefix: bool = True, **kwargs: Any) -> None:
             super().__init__(*args, **kwargs)
             self.autocast_dtype = autocast_dtype
             self.prefix_groups = list(prefix_groups) if prefix_groups is not None else None
             self.batch_seed = int(batch_seed)
+            self.causal_prefix = bool(causal_prefix)
             self.batch_sampler: Any = None
 
         def get_train_dataloader(self) -> Any:
@@ -143,7 +148,8 @@ def completion_loss_trainer() -> type:
                          num_items_in_batch: Any = None) -> Any:
             loss, count, correct = completion_loss(model, inputs, autocast_dtype=self.autocast_dtype,
                                                    num_items_in_batch=num_items_in_batch,
-                                                   share_prefix=self.prefix_groups is not None)
+                                                   share_prefix=self.prefix_groups is not None,
+                                                   causal_prefix=self.causal_prefix)
             mode = "train" if model.training else "eval"
             if int(count) > 0:      # trl's own metric, so its logs keep the column
                 self._metrics[mode]["mean_token_accuracy"].append(float(correct) / float(count))
