@@ -35,6 +35,29 @@ def test_same_logits_and_the_model_in_training_untouched(tiny) -> None:
     assert planning_copy(model, torch.bfloat16).dtype == torch.bfloat16
 
 
+def test_the_copy_runs_its_own_weights_under_trls_patched_forward(tiny) -> None:
+    """trl's SFTTrainer patches the model's forward with a closure over the original's bound forward: the copy
+    must not run the model in training through it (it did, until 2026-12-21)."""
+    from trl.trainer.utils import add_fused_lm_head
+
+    add_fused_lm_head(tiny.model)                 # what SFTTrainer does before wrapping the model with peft
+    model = _peft(tiny)
+    model.train()
+    copy = planning_copy(model, torch.float32)
+    calls: list[str] = []                          # hooked after copying (a deep copy would copy the hooks)
+    hooks = [m.register_forward_hook(lambda mod, args, out, name=n: calls.append(name))
+             for n, m in model.named_modules() if n.endswith("mlp")]
+    ids = torch.tensor([tiny.tokenizer("go to the kitchen and bring me the apple").input_ids])
+    with torch.no_grad():
+        logits = copy(ids).logits
+    assert calls == [], calls[:3]                  # no module of the model in training ran
+    for hook in hooks:
+        hook.remove()
+    model.eval()
+    with torch.no_grad():
+        torch.testing.assert_close(logits, model(ids).logits, atol=1e-5, rtol=1e-5)
+
+
 def test_the_dev_evaluator_plans_with_the_copy(tiny, monkeypatch) -> None:
     seen: list = []
     monkeypatch.setattr("voiceplan.evaluation.run.evaluate_planner",

@@ -133,7 +133,12 @@ def planning_copy(model: Any, dtype: torch.dtype) -> Any:
     weights, cast to `dtype`, eval mode; the model in training is untouched. On a CPU a peft model under
     autocast casts every fp32 weight to bf16 on every decode step and runs each LoRA branch beside its layer,
     so the dev evaluation planned 24 dev commands in 79 s where the merged bf16 copy took 45 s. A
-    quantized (4-bit) model is returned as it is: it cannot be merged exactly, and it runs on a GPU."""
+    quantized (4-bit) model is returned as it is: it cannot be merged exactly, and it runs on a GPU.
+
+    A forward set on the instance is dropped from the copy, so the class's own runs: trl's SFTTrainer (1.16,
+    `add_fused_lm_head`) sets one that calls the *original* model's bound forward from a closure, which a deep
+    copy keeps, so until 2026-12-21 the copy's every call ran the model in training (peft, unmerged, under
+    autocast, with SDPA instead of the decode attention) and the merge bought nothing."""
     import copy
 
     if getattr(model, "is_loaded_in_4bit", False) or getattr(getattr(model, "base_model", None),
@@ -142,6 +147,8 @@ def planning_copy(model: Any, dtype: torch.dtype) -> Any:
     clone = copy.deepcopy(model)
     if hasattr(clone, "merge_and_unload"):
         clone = clone.merge_and_unload()
+    for module in clone.modules():
+        vars(module).pop("forward", None)      # an instance patch (see above); the class's forward stays
     return clone.to(dtype).eval()
 
 
