@@ -677,6 +677,8 @@ stages:
       - src/voiceplan/training/data.py
       - src/voiceplan/training/fingerprint.py
       - src/voiceplan/training/loss.py
+      - src/voiceplan/training/memory.py
+      - src/voiceplan/training/prefix_attention.py
       - src/voiceplan/training/resume_pack.py
       - src/voiceplan/training/run.py
       - src/voiceplan/training/sft.py
