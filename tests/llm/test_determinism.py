@@ -43,15 +43,27 @@ def test_two_fresh_planners_give_the_same_plans(tiny_cfg: dict[str, Any]) -> Non
     assert any(r["actions"] for r in first)  # the comparison is over plans, not over refusals
 
 
-def test_two_processes_write_byte_identical_files(tiny_cfg: dict[str, Any], tmp_path: Path) -> None:
+def _plan_in_process(tiny_cfg: dict[str, Any], tmp_path: Path, run: str, threads: str | None) -> bytes:
+    """The plan file `voiceplan plan` writes for COMMANDS in a fresh process, with `threads` torch threads."""
     src = tmp_path / "in.jsonl"
     src.write_text("".join(f'{{"id": {i}, "command": "{c}"}}\n' for i, c in enumerate(COMMANDS)), encoding="utf-8")
     env = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "HF_HUB_OFFLINE": "1", "TQDM_DISABLE": "1"}
-    outputs = []
-    for run in ("a", "b"):
-        dst = tmp_path / f"{run}.jsonl"
-        subprocess.run([sys.executable, "-m", "voiceplan.cli", "plan", "--env", ENV, "--planner", "llm", "--model",
-                        tiny_cfg["checkpoint"], "--adaptation", "gcd", "--input", str(src), "--output", str(dst)],
-                       check=True, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=300)
-        outputs.append(dst.read_bytes())
+    if threads:
+        env["OMP_NUM_THREADS"] = threads
+    dst = tmp_path / f"{run}.jsonl"
+    subprocess.run([sys.executable, "-m", "voiceplan.cli", "plan", "--env", ENV, "--planner", "llm", "--model",
+                    tiny_cfg["checkpoint"], "--adaptation", "gcd", "--input", str(src), "--output", str(dst)],
+                   check=True, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, timeout=300)
+    return dst.read_bytes()
+
+
+def test_two_processes_write_byte_identical_files(tiny_cfg: dict[str, Any], tmp_path: Path) -> None:
+    outputs = [_plan_in_process(tiny_cfg, tmp_path, run, None) for run in ("a", "b")]
     assert outputs[0] == outputs[1] and outputs[0].count(b"\n") == len(COMMANDS)
+
+
+def test_the_thread_count_does_not_change_the_plans(tiny_cfg: dict[str, Any], tmp_path: Path) -> None:
+    """The parallel repro (voiceplan.runner.parallel) plans two points at once with one thread each, where a
+    plain `dvc repro` gives a point every core: both must write the same plan file."""
+    one, two = (_plan_in_process(tiny_cfg, tmp_path, f"threads_{n}", n) for n in ("1", "2"))
+    assert one == two and one.count(b"\n") == len(COMMANDS)
