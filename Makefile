@@ -60,10 +60,8 @@ params: setup
 # share of the cores (voiceplan.runner.parallel; REPRO_JOBS=1 is a plain `dvc repro`).
 # backfill: the stages DVC skipped (outputs committed and up to date) get their MLflow run from those files
 REPRO_JOBS ?= 2
-LLM_STAGES := evaluate_untrained evaluate_trained evaluate_trained_ablation evaluate_trained_clean \
-	evaluate_trained_operator evaluate_spoken
 repro: setup
-	$(BIN)/python -m voiceplan.runner.parallel --jobs $(REPRO_JOBS) --group $(LLM_STAGES)
+	$(BIN)/python -m voiceplan.runner.parallel --jobs $(REPRO_JOBS)
 	$(BIN)/python -m voiceplan.tracking.backfill
 
 # system-deps again: a venv made before a system package joined the list still gets it

@@ -1,6 +1,7 @@
-"""`dvc repro` of the whole pipeline on the smoke profile, in a throwaway copy of the checkout.
+"""`make repro`'s pipeline run on the smoke profile, in a throwaway copy of the checkout.
 
-This is the same code path as `make repro` (profile quick), only smaller: every stage, each matrix over one
+This is the same code path as `make repro` (`voiceplan.runner.parallel`: `dvc repro`, with the LLM's
+evaluation points two at a time), only smaller: every stage, each matrix over one
 split per arena (conf/profile/smoke.yaml). It also checks that the stage scripts are deterministic (a forced
 rerun of each reproduces the same output hashes) and leave no Hydra output folders behind.
 """
@@ -34,7 +35,7 @@ def smoke_repo(tmp_path_factory, root):
     env["MLFLOW_TRACKING_URI"] = f"sqlite:///{repo / 'mlflow.db'}"
     env.pop("DVC_ROOT", None)
     _run([sys.executable, "-m", "voiceplan.runner.params", "profile=smoke"], repo, env)
-    _run(["dvc", "repro"], repo, env)
+    _run([sys.executable, "-m", "voiceplan.runner.parallel", "--jobs", "2"], repo, env)   # what `make repro` runs
     return repo, env
 
 

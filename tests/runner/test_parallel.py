@@ -31,14 +31,15 @@ def _run(repo: Path, *args: str) -> str:
 
 
 def _pipeline(repo: Path) -> None:
-    """prepare -> point@a-b, point@b-a -> report, in a fresh git + DVC repository."""
+    """prepare -> point@a-b, point@b-a (their command marks them as LLM planning) -> report, in a fresh git + DVC
+    repository."""
     repo.mkdir()
     _run(repo, "git", "init", "-q")
     _run(repo, sys.executable, "-m", "dvc", "init", "-q")
     (repo / "point.py").write_text(POINT)
     stages = {
         "prepare": {"cmd": WRITE.format(name="data.txt", text="prepared"), "outs": [{"data.txt": {"cache": False}}]},
-        "point": {"matrix": {"pair": ["a-b", "b-a"]}, "cmd": "python point.py ${item.pair}",
+        "point": {"matrix": {"pair": ["a-b", "b-a"]}, "cmd": "python point.py ${item.pair} eval.planner=llm",
                   "deps": ["data.txt", "point.py"], "outs": [{"point_${item.pair}.json": {"cache": False}}]},
         "report": {"cmd": WRITE.format(name="report.txt", text="done"),
                    "deps": ["point_a-b.json", "point_b-a.json"], "outs": [{"report.txt": {"cache": False}}]},
@@ -63,8 +64,10 @@ def test_the_group_runs_side_by_side_after_its_upstream(tmp_path: Path) -> None:
     plan = plan_repro(repo, ["point"])
     assert plan.upstream == ["prepare"]
     assert plan.group == ["point@a-b", "point@b-a"]
+    assert plan_repro(repo) == plan        # by default the group is what plans with the LLM (the command says so)
+    assert plan_repro(repo, ["report"]).group == ["report"]
 
-    assert main(["--root", str(repo), "--jobs", "2", "--group", "point"]) == 0
+    assert main(["--root", str(repo), "--jobs", "2"]) == 0
     for pair in ("a-b", "b-a"):
         point = json.loads((repo / f"point_{pair}.json").read_text())
         assert point == {"threads": thread_env(2)["OMP_NUM_THREADS"], "saw_other": True, "input": "prepared"}

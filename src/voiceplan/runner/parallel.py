@@ -15,8 +15,10 @@ The three phases:
 3. `dvc repro` of everything, which finds the group up to date and runs the rest (the report).
 
 A stage's result does not depend on its thread count (decoding.threads is a speed-only setting: the
-planning determinism test plans with 1 and 2 threads). Usage: `python -m voiceplan.runner.parallel --jobs 2
---group evaluate_trained evaluate_spoken` (the Makefile's `repro` passes the LLM's evaluation stages).
+planning determinism test plans with 1 and 2 threads). The group is, by default, every stage that plans
+with the LLM (its command sets `eval.planner=llm`: the evaluate_untrained / evaluate_trained* / evaluate_spoken
+matrices), or the dvc.yaml names given with `--group`. Usage: `python -m voiceplan.runner.parallel --jobs 2`
+(what `make repro` runs), `--dry` to list what would run side by side.
 """
 from __future__ import annotations
 
@@ -29,8 +31,11 @@ from collections.abc import Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
+from typing import Any
 
 THREAD_VARIABLES = ("OMP_NUM_THREADS", "MKL_NUM_THREADS", "OPENBLAS_NUM_THREADS")
+# What marks a stage that plans with the LLM: its command (dvc.yaml's evaluation matrices) sets the planner.
+LLM_PLANNING = "eval.planner=llm"
 
 
 @dataclass(frozen=True)
@@ -46,20 +51,27 @@ def base_name(address: str) -> str:
     return address.split(":")[-1].split("@")[0]
 
 
-def plan_repro(root: Path, group: Iterable[str]) -> ReproPlan:
-    """The stale stages of `group` (dvc.yaml names; matrix items count by their stage's name) and the stages
-    outside the group that they depend on, read from DVC's own status and stage graph."""
+def in_group(stage: Any, group: Iterable[str] | None) -> bool:
+    """Whether a DVC stage belongs to the group: its dvc.yaml name is in `group`, or (None) it plans with the LLM."""
+    if group is None:
+        return LLM_PLANNING in str(getattr(stage, "cmd", "") or "")
+    return base_name(stage.addressing) in set(group)
+
+
+def plan_repro(root: Path, group: Iterable[str] | None = None) -> ReproPlan:
+    """The stale stages of the group (`in_group`; matrix items count by their stage's name) and the stages
+    outside it that they depend on, read from DVC's own status and stage graph."""
     import networkx as nx
     from dvc.repo import Repo
 
-    names = set(group)
+    names = None if group is None else list(group)
     with contextlib.chdir(root), Repo() as repo:   # stages are addressed relative to the working directory
         stale = set(repo.status())
         graph = repo.index.graph
-        members = [stage for stage in graph if base_name(stage.addressing) in names]
+        members = {stage for stage in graph if in_group(stage, names)}
         stale_members = sorted(stage.addressing for stage in members if stage.addressing in stale)
         upstream = {dep.addressing for stage in members if stage.addressing in stale
-                    for dep in nx.descendants(graph, stage) if base_name(dep.addressing) not in names}
+                    for dep in nx.descendants(graph, stage) if dep not in members}
     return ReproPlan(upstream=sorted(upstream), group=stale_members)
 
 
@@ -85,10 +97,11 @@ def run_side_by_side(stages: Sequence[str], root: Path, jobs: int) -> list[str]:
         return [stage for stage, status in pool.map(one, stages) if status != 0]
 
 
-def repro(root: Path, group: Sequence[str], jobs: int, dry: bool = False) -> int:
+def repro(root: Path, group: Sequence[str] | None, jobs: int, dry: bool = False) -> int:
     """The three phases (module docstring); an exit status, non-zero as soon as a phase fails."""
     before = plan_repro(root, group)
-    print(f"parallel repro: {len(before.group)} stale stage(s) of {', '.join(group)} to run {jobs} at a time"
+    what = ", ".join(group) if group else f"the stages planning with the LLM ({LLM_PLANNING})"
+    print(f"parallel repro: {len(before.group)} stale stage(s) of {what} to run {jobs} at a time"
           f" after {len(before.upstream)} upstream stage(s)", flush=True)
     if dry:
         for stage in before.group:
@@ -106,7 +119,8 @@ def repro(root: Path, group: Sequence[str], jobs: int, dry: bool = False) -> int
 def main(argv: Sequence[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--jobs", type=int, default=2, help="stages of the group at once (default 2)")
-    parser.add_argument("--group", nargs="+", required=True, help="dvc.yaml stage names run side by side")
+    parser.add_argument("--group", nargs="+", help="dvc.yaml stage names run side by side (default: the stages"
+                        f" whose command sets {LLM_PLANNING})")
     parser.add_argument("--root", type=Path, default=Path.cwd(), help="the repository (default: here)")
     parser.add_argument("--dry", action="store_true", help="list the group's stale stages; run nothing")
     args = parser.parse_args(argv)
