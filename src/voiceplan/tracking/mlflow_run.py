@@ -131,10 +131,16 @@ def use_experiment(name: str, configured_uri: str | None = None) -> str:
     the cwd, so a queued experiment's temporary copy keeps none); returns the experiment id."""
     import mlflow
 
+    from mlflow.exceptions import MlflowException
+
     uri = tracking_uri(configured_uri)
     mlflow.set_tracking_uri(uri)
     if mlflow.get_experiment_by_name(name) is None:
-        mlflow.create_experiment(name, artifact_location=artifact_root(uri).as_uri())
+        try:
+            mlflow.create_experiment(name, artifact_location=artifact_root(uri).as_uri())
+        except MlflowException:   # another stage made it since we looked (`make repro` runs two at once)
+            if mlflow.get_experiment_by_name(name) is None:
+                raise
     return mlflow.set_experiment(name).experiment_id
 
 

@@ -33,13 +33,18 @@ def dvc_sweep_parent(stage: str, cfg: Mapping[str, Any] | None = None) -> str:
     tags = {k: v for k, v in run_tags(stage, cfg).items() if k != "dvc_stage"} | {"sweep": "dvc"}
     client = MlflowClient()
     query = " and ".join(f"tags.{k} = '{v}'" for k, v in tags.items() if k != "profile")
-    found = client.search_runs([exp_id], query, max_results=1, order_by=["attributes.start_time DESC"])
+    oldest = ["attributes.start_time ASC", "attributes.run_id ASC"]
+    found = client.search_runs([exp_id], query, max_results=1, order_by=oldest)
     if found:
         return found[0].info.run_id
     run = client.create_run(exp_id, run_name=f"{stage} sweep ({tags['dvc_experiment']}, {tags['git_revision'][:12]})",
                             tags=tags)
     client.set_terminated(run.info.run_id)
-    return run.info.run_id
+    # Stages that start together (`make repro` runs two at once) may each have made one: all keep the oldest.
+    first = client.search_runs([exp_id], query, max_results=1, order_by=oldest)[0].info.run_id
+    if first != run.info.run_id:
+        client.delete_run(run.info.run_id)
+    return first
 
 
 class SweepRun(Callback):
