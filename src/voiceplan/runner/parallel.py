@@ -27,7 +27,7 @@ import contextlib
 import os
 import subprocess
 import sys
-from collections.abc import Iterable, Sequence
+from collections.abc import Collection, Iterable, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -51,11 +51,11 @@ def base_name(address: str) -> str:
     return address.split(":")[-1].split("@")[0]
 
 
-def in_group(stage: Any, group: Iterable[str] | None) -> bool:
+def in_group(stage: Any, group: Collection[str] | None) -> bool:
     """Whether a DVC stage belongs to the group: its dvc.yaml name is in `group`, or (None) it plans with the LLM."""
     if group is None:
         return LLM_PLANNING in str(getattr(stage, "cmd", "") or "")
-    return base_name(stage.addressing) in set(group)
+    return base_name(stage.addressing) in group
 
 
 def plan_repro(root: Path, group: Iterable[str] | None = None) -> ReproPlan:
@@ -64,7 +64,7 @@ def plan_repro(root: Path, group: Iterable[str] | None = None) -> ReproPlan:
     import networkx as nx
     from dvc.repo import Repo
 
-    names = None if group is None else list(group)
+    names = None if group is None else set(group)
     with contextlib.chdir(root), Repo() as repo:   # stages are addressed relative to the working directory
         stale = set(repo.status())
         graph = repo.index.graph
@@ -99,17 +99,19 @@ def run_side_by_side(stages: Sequence[str], root: Path, jobs: int) -> list[str]:
 
 def repro(root: Path, group: Sequence[str] | None, jobs: int, dry: bool = False) -> int:
     """The three phases (module docstring); an exit status, non-zero as soon as a phase fails."""
-    before = plan_repro(root, group)
+    plan = plan_repro(root, group)
     what = ", ".join(group) if group else f"the stages planning with the LLM ({LLM_PLANNING})"
-    print(f"parallel repro: {len(before.group)} stale stage(s) of {what} to run {jobs} at a time"
-          f" after {len(before.upstream)} upstream stage(s)", flush=True)
+    print(f"parallel repro: {len(plan.group)} stale stage(s) of {what} to run {jobs} at a time"
+          f" after {len(plan.upstream)} upstream stage(s)", flush=True)
     if dry:
-        for stage in before.group:
+        for stage in plan.group:
             print(f"  {stage}")
         return 0
-    if before.upstream and (status := dvc(["repro", *before.upstream], root)) != 0:
-        return status
-    failed = run_side_by_side(plan_repro(root, group).group, root, jobs)
+    if plan.upstream:
+        if (status := dvc(["repro", *plan.upstream], root)) != 0:
+            return status
+        plan = plan_repro(root, group)   # what phase 1 ran may have left group stages up to date (or not)
+    failed = run_side_by_side(plan.group, root, jobs)
     if failed:
         print(f"parallel repro: {len(failed)} stage(s) failed: {', '.join(failed)}", file=sys.stderr)
         return 1

@@ -130,7 +130,6 @@ def use_experiment(name: str, configured_uri: str | None = None) -> str:
     """Point MLflow at our store and experiment `name` (created with artifacts beside the store, not in
     the cwd, so a queued experiment's temporary copy keeps none); returns the experiment id."""
     import mlflow
-
     from mlflow.exceptions import MlflowException
 
     uri = tracking_uri(configured_uri)
