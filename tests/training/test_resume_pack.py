@@ -5,6 +5,7 @@ from __future__ import annotations
 import json
 import shutil
 
+import pytest
 import torch
 from safetensors.torch import load_file
 
@@ -41,3 +42,25 @@ def test_a_pack_resumes_on_another_machine(tiny, records, tmp_path):  # noqa: F8
 def test_the_command_says_when_there_is_nothing_to_pack(tmp_path, capsys):
     assert main([str(tmp_path / "none")]) == 2
     assert "no complete checkpoint" in capsys.readouterr().err
+
+
+def test_a_pack_resumes_the_schedule_where_it_was(tiny, records, tmp_path):  # noqa: F811
+    """transformers restores the learning-rate schedule only beside the AdamW moments, which a pack leaves out:
+    it used to restart the schedule at step 0. Now the pack's resume follows the uninterrupted run's linear
+    decay, after repeating the run's warm-up for the fresh moments."""
+    spec = TrainSpec(max_steps=8, eval_every=4, patience=5, grad_accum=1, learning_rate=1e-3,
+                     lr_scheduler="linear", warmup_steps=2)
+    stamp = Stamp.current({"run": "schedule"})
+    whole = open_work_dir(tmp_path / "whole", stamp)
+    uninterrupted = train_adapter(tiny, records, spec, work_dir=whole, evaluate=Scripted([0.5, 0.25]), seed=0)
+    rate = {entry["step"]: entry["learning_rate"] for entry in uninterrupted.losses}
+    shutil.rmtree(whole / "checkpoint-8")
+    packed = pack(whole, tmp_path / "resume" / "whole")
+    fresh = open_work_dir(tmp_path / "fresh", stamp)
+    assert unpack(packed.parent, fresh, stamp) == fresh / "checkpoint-4"
+    resumed = train_adapter(tiny, records, spec, work_dir=fresh, evaluate=Scripted([0.25]), seed=0)
+    again = {entry["step"]: entry["learning_rate"] for entry in resumed.losses if entry["step"] > 4}
+    assert sorted(again) == [5, 6, 7, 8]
+    assert again[5] < again[6] <= rate[6] and again[5] < rate[5]          # the warm-up, repeated
+    assert again[7] == pytest.approx(rate[7]) and again[8] == pytest.approx(rate[8])   # then the run's decay
+    assert rate[8] < rate[7] < rate[5]

@@ -144,6 +144,18 @@ def completion_loss_trainer() -> type:
                                 num_workers=0)
             return self.accelerator.prepare(loader)
 
+        def _load_optimizer_and_scheduler(self, checkpoint: str | None) -> None:
+            """transformers' loading, and for a checkpoint without AdamW moments (a resume pack) the schedule
+            restored too, which transformers would restart (voiceplan.training.resume_pack.restore_schedule)."""
+            super()._load_optimizer_and_scheduler(checkpoint)
+            from pathlib import Path
+
+            from voiceplan.training.resume_pack import restore_schedule
+
+            if checkpoint is not None and not any(Path(checkpoint).glob("optimizer*")):
+                restore_schedule(self.lr_scheduler, checkpoint,
+                                 self.args.get_warmup_steps(self.state.max_steps))
+
         def compute_loss(self, model: Any, inputs: dict[str, Any], return_outputs: bool = False,
                          num_items_in_batch: Any = None) -> Any:
             loss, count, correct = completion_loss(model, inputs, autocast_dtype=self.autocast_dtype,

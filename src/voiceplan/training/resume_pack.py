@@ -13,6 +13,13 @@ a relative rounding of at most 0.4 %), and no AdamW moments (`optimizer.pt`, twi
 transformers resumes without them, and a resumed run rebuilds them over its first steps, as after warm-up.
 So a resume from a pack continues the same data order, schedule, early-stopping state and curve, from
 weights rounded to bf16; a resume from the work dir itself is exact.
+
+The schedule needs our help (`restore_schedule`): transformers loads `scheduler.pt` only beside `optimizer.pt`,
+so without the moments it restarted the learning-rate schedule at step 0 (found 2026-12-21 in the full run's
+log: `learning_rate` 0, 1e-4, 2e-4 ... after the resume at step 1,450). With `constant_with_warmup` that only
+repeated the warm-up; a linear or cosine schedule would have climbed back to its peak. The pack's resume now
+takes the schedule where it was and, since the AdamW moments start afresh as they did at the run's start,
+repeats the run's own warm-up (`train.warmup_steps`) on top of it.
 """
 from __future__ import annotations
 
@@ -21,6 +28,7 @@ import logging
 import shutil
 import sys
 from pathlib import Path
+from typing import Any
 
 from voiceplan.training.callback import STATE_FILE
 from voiceplan.training.checkpoints import copy_dir_atomic, last_checkpoint, publish_dir
@@ -41,6 +49,39 @@ def _bf16_copy(source: Path, target: Path) -> None:
 
     tensors = {k: v.to(torch.bfloat16) if v.is_floating_point() else v for k, v in load_file(source).items()}
     save_file(tensors, str(target), metadata={"format": "pt"})
+
+
+def restore_schedule(scheduler: Any, checkpoint: str | Path, warmup_steps: int) -> bool:
+    """Put a learning-rate schedule back where a pack's checkpoint left it (see the module doc): its state
+    from `scheduler.pt`, the optimizer's rates set from it, and for LambdaLR schedules (transformers' own) its
+    factors scaled by k / `warmup_steps` over the first `warmup_steps` steps k after the resume. The scaling
+    wraps each factor in a plain function, which the scheduler's state_dict leaves out, so a later checkpoint
+    saves the plain schedule and an exact resume from it runs the schedule unscaled. Returns whether there
+    was a schedule to restore."""
+    import torch
+
+    path = Path(checkpoint) / "scheduler.pt"
+    if not path.is_file():
+        return False
+    scheduler = getattr(scheduler, "scheduler", scheduler)    # accelerate's wrapper, where there is one
+    scheduler.load_state_dict(torch.load(path, weights_only=True))
+    start, steps = int(scheduler.last_epoch), int(warmup_steps)
+    factors = getattr(scheduler, "lr_lambdas", None)
+    if factors is not None and steps > 0:
+        def rewarmed(factor: Any) -> Any:
+            def scaled(step: int) -> float:
+                k = step - start
+                return factor(step) * (k / steps if 0 <= k < steps else 1.0)
+            return scaled
+
+        scheduler.lr_lambdas = [rewarmed(f) for f in factors]
+        rates = [base * f(start) for base, f in zip(scheduler.base_lrs, scheduler.lr_lambdas)]
+    else:
+        rates = list(scheduler.get_last_lr())
+    for group, rate in zip(scheduler.optimizer.param_groups, rates):
+        group["lr"] = rate
+    scheduler._last_lr = rates
+    return True
 
 
 def pack(work_dir: str | Path, pack_dir: str | Path) -> Path | None:
