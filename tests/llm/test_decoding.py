@@ -127,3 +127,52 @@ def test_growing_cache_holds_what_concatenation_holds():
         assert torch.equal(plain.layers[0].values, grown.layers[0].values), what
         assert plain.get_seq_length() == grown.get_seq_length()
     assert type(grown.layers[0]).__name__ == "GrowingLayer"
+
+
+@pytest.mark.parametrize("gcd", [False, True])
+def test_fp32_keys_change_no_token(tiny, paper_prompt, arena, prompts, gcd, monkeypatch):
+    """A batch's decode steps read keys kept in fp32 (the same numbers as the bf16 keys, converted once as they
+    are written rather than on every step): on a bf16 model the tokens are the ones bf16 keys give."""
+    import copy
+    from types import SimpleNamespace
+
+    import voiceplan.llm.decoding as decoding
+
+    asked: list[object] = []
+    grow = decoding.growing
+    monkeypatch.setattr(decoding, "growing", lambda cache, room, key_dtype=None: (asked.append(key_dtype),
+                                                                                 grow(cache, room, key_dtype))[1])
+    half = SimpleNamespace(model=copy.deepcopy(tiny.model).to(torch.bfloat16), tokenizer=tiny.tokenizer)
+    grammar = grammar_for(arena, half.model, half.tokenizer) if gcd else None
+    prefix = shared_prompt_prefix(half.tokenizer, paper_prompt)
+    kept = decoder(half, fp32_keys=False).generate(prompts, grammar, prefix)
+    fast = decoder(half).generate(prompts, grammar, prefix)
+    assert asked == [None, torch.float32]
+    assert [(g.token_ids, g.stopped) for g in fast] == [(g.token_ids, g.stopped) for g in kept]
+    alone = decoder(half, fast_forward=True).generate(prompts[:1], grammar, prefix)   # several tokens a pass
+    assert asked[-1] is None and alone[0].token_ids
+
+
+def test_growing_cache_keeps_fp32_keys():
+    """Keys kept as fp32 hold exactly the bf16 keys written, through appends, rows leaving and a crop."""
+    from transformers import DynamicCache
+
+    from voiceplan.llm.decoding import growing
+
+    gen = torch.Generator().manual_seed(0)
+    kv = lambda b, n: tuple(torch.randn(b, 3, n, 8, generator=gen).to(torch.bfloat16) for _ in range(2))  # noqa: E731
+    k0, v0 = kv(2, 3)
+    plain = DynamicCache(ddp_cache_data=[(k0, v0)])
+    grown = growing(DynamicCache(ddp_cache_data=[(k0.clone(), v0.clone())]), room=4, key_dtype=torch.float32)
+    for what, arg in [("update", kv(2, 1)), ("update", kv(2, 6)), ("select", torch.tensor([1])), ("crop", -2),
+                      ("update", kv(1, 1))]:
+        for cache in (plain, grown):
+            if what == "update":
+                cache.update(arg[0], arg[1], 0)
+            elif what == "crop":
+                cache.crop(arg)
+            else:
+                cache.batch_select_indices(arg)
+        assert grown.layers[0].keys.dtype == torch.float32 and grown.layers[0].values.dtype == torch.bfloat16
+        assert torch.equal(plain.layers[0].keys.float(), grown.layers[0].keys), what
+        assert torch.equal(plain.layers[0].values, grown.layers[0].values), what
