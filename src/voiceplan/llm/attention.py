@@ -5,11 +5,9 @@ Why (measured 2026-12-20 on 2 Zen 5 cores, bf16, SmolLM2-135M's 9 query heads ov
 - A decode step asks one query per row. SDPA's CPU flash kernel takes 0.57 ms for it at batch 1 and 8.7 ms at
   batch 16, where two fp32 matmuls and a softmax take 0.17 and 1.96 ms: the kernel is built for long query
   blocks. Every row's 3 query heads per KV head are folded into one matmul against that head's keys, so no KV is
-  expanded. The scores and softmax are fp32 (the decoder keeps the keys in fp32 for them, voiceplan.llm.decoding:
-  converting a bf16 key cache on every step was two thirds of this function's time) and the weights times the
-  values run in the cache's format, as inside the flash kernel (bf16: 0.58 ms against 0.72 ms with fp32 values
-  at batch 16, 2026-12-21): outputs agree with it to the bf16 rounding of the result (at most 1e-2 on
-  unit-scale values, the test's bound).
+  expanded. The scores and softmax are fp32 and the weights times the values run in the cache's format, as inside
+  the flash kernel (bf16: 0.58 ms against 0.72 ms with fp32 values at batch 16, 2026-12-21): outputs agree with
+  it to the bf16 rounding of the result (at most 1e-2 on unit-scale values, the test's bound).
 - A pass of several queries with a mask (a prompt after a cached prefix, a fast-forwarded run of forced tokens)
   made transformers expand the 3 KV heads to 9 before SDPA (a copy of the whole cache per layer). SDPA's own
   `enable_gqa` reads them in place, bit for bit the same output.
@@ -37,7 +35,7 @@ def _one_query(query: torch.Tensor, key: torch.Tensor, value: torch.Tensor, mask
     b, heads, _, d = query.shape
     kv, length = key.shape[1], key.shape[2]
     q = query.reshape(b, kv, heads // kv, d).float()           # head i reads KV head i // (heads // kv)
-    scores = torch.matmul(q, key.float().transpose(-1, -2)) * scale   # (b, kv, groups, L); fp32 keys: no copy
+    scores = torch.matmul(q, key.float().transpose(-1, -2)) * scale   # (b, kv, groups, L)
     if mask is not None:
         mask = mask.reshape(b, 1, 1, length)
         scores = scores.masked_fill(~mask, float("-inf")) if mask.dtype == torch.bool else scores + mask.float()
@@ -58,14 +56,14 @@ def decode_attention(module: Any, query: torch.Tensor, key: torch.Tensor, value:
              and kwargs.get("softcap") is None and kwargs.get("position_bias") is None
              and kwargs.get("sliding_window") is None and key.shape[-1] == value.shape[-1]
              and query.shape[1] % key.shape[1] == 0)
-    scale = scaling if scaling is not None else query.shape[-1] ** -0.5
-    if plain and query.shape[2] == 1:
-        return _one_query(query, key, value, attention_mask, scale), None
-    key = key.to(query.dtype)       # the decoder may keep the keys in fp32 (decoding.growing): SDPA takes one format
-    if plain and attention_mask is not None and key.shape[1] != query.shape[1]:
-        out = F.scaled_dot_product_attention(query, key, value, attn_mask=attention_mask, scale=scale,
-                                             enable_gqa=True)
-        return out.transpose(1, 2).contiguous(), None
+    if plain:
+        scale = scaling if scaling is not None else query.shape[-1] ** -0.5
+        if query.shape[2] == 1:
+            return _one_query(query, key, value, attention_mask, scale), None
+        if attention_mask is not None and key.shape[1] != query.shape[1]:
+            out = F.scaled_dot_product_attention(query, key, value, attn_mask=attention_mask, scale=scale,
+                                                 enable_gqa=True)
+            return out.transpose(1, 2).contiguous(), None
     return sdpa_attention_forward(module, query, key, value, attention_mask, dropout=dropout, scaling=scaling,
                                   is_causal=is_causal, **kwargs)
 

@@ -15,9 +15,7 @@ the last few tokens in the prompt or the plan so far (a plan mostly copies names
 the retrieved examples' plans). One pass then scores every guessed position; the guesses are kept as long as
 each is the (grammar-masked) argmax of the position before it, and the cache is cut back to the last kept
 token. A pass of a few more tokens costs about what a pass of one does at batch 1 (the weights are read once).
-The KV cache's layers grow into spare room (`growing`) rather than by concatenation. Where the decode steps
-ask one query per row (every batch of several rows), the keys are kept in fp32 (`fp32_keys`): the decode
-attention scores in fp32, and converting the whole bf16 key cache on every step and layer was its largest cost.
+The KV cache's layers grow into spare room (`growing`) rather than by concatenation.
 """
 from __future__ import annotations
 
@@ -30,8 +28,6 @@ from dataclasses import dataclass, field
 from typing import Any
 
 import torch
-
-from voiceplan.llm.attention import NAME as DECODE_ATTENTION
 
 
 @dataclass
@@ -68,18 +64,11 @@ def _growing_layer_class() -> type:
     batch 16 and 850 cached tokens 0.17 ms a tensor, 10 ms a step over 30 layers' keys and values, measured
     2026-12-21). This one writes the new positions into a buffer with spare room and hands out views of it;
     where the base class replaced the tensors (a batch's rows selected or repeated) the next write
-    reallocates. `crop` keeps the view (the next write overwrites the cropped positions).
-
-    `key_dtype` (None: the states' own) is the format the keys are kept in. The decode attention scores a step's
-    one query in fp32 (voiceplan.llm.attention), so with bf16 keys it converted the whole key cache of every
-    layer on every step: 7.0 ms of a layer's 10.5 at batch 16 and 1,400 cached tokens against 3.0 ms reading an
-    fp32 copy kept as it grows (one thread, quiet, 2026-12-21). bf16 -> fp32 is exact, so the scores are the
-    same numbers; the keys take twice the memory (about 0.6 GB at batch 16 and 1,600 tokens, SmolLM2-135M)."""
+    reallocates. `crop` keeps the view (the next write overwrites the cropped positions)."""
     from transformers.cache_utils import DynamicLayer
 
     class GrowingLayer(DynamicLayer):
         room = 256
-        key_dtype: torch.dtype | None = None
 
         def update(self, key_states: torch.Tensor, value_states: torch.Tensor, *args: Any,
                    **kwargs: Any) -> tuple[torch.Tensor, torch.Tensor]:
@@ -92,7 +81,7 @@ def _growing_layer_class() -> type:
             if not fits:
                 b, h, _, d = key_states.shape
                 size = have + n + self.room
-                self._kbuf = key_states.new_empty((b, h, size, d), dtype=self.key_dtype or key_states.dtype)
+                self._kbuf = key_states.new_empty((b, h, size, d))
                 self._vbuf = value_states.new_empty((b, h, size, value_states.shape[-1]))
                 if have:
                     self._kbuf[:, :, :have] = self.keys
@@ -105,9 +94,8 @@ def _growing_layer_class() -> type:
     return GrowingLayer
 
 
-def growing(cache: Any, room: int, key_dtype: torch.dtype | None = None) -> Any:
-    """`cache` (a DynamicCache) with its plain layers turned into growing ones (same keys and values; the keys
-    kept as `key_dtype` from the next write on, None: as they come)."""
+def growing(cache: Any, room: int) -> Any:
+    """`cache` (a DynamicCache) with its plain layers turned into growing ones (same keys and values)."""
     from transformers.cache_utils import DynamicLayer
 
     cls = _growing_layer_class()
@@ -116,7 +104,6 @@ def growing(cache: Any, room: int, key_dtype: torch.dtype | None = None) -> Any:
             grown = cls.__new__(cls)
             grown.__dict__.update(layer.__dict__)
             grown.room = room
-            grown.key_dtype = key_dtype
             cache.layers[i] = grown
     return cache
 
@@ -148,7 +135,6 @@ class Decoder:
     draft_ngram: int = 3                 # the longest tail matched to find the guess (shorter ones after)
     min_prefix: int = 16                 # shorter shared prefixes are not worth a cache
     growing_cache: bool = True           # write new positions into spare room instead of concatenating
-    fp32_keys: bool = True               # keep the keys in fp32 where decode steps ask one query a row (see growing)
     _prefixes: "OrderedDict[tuple[int, ...], Any]" = field(default_factory=OrderedDict, repr=False)
     timings: Timings = field(default_factory=Timings, repr=False)
     calls: list[tuple[int, float]] = field(default_factory=list, repr=False)  # (rows, seconds) per batch
@@ -222,12 +208,7 @@ class Decoder:
         else:
             cache = DynamicCache(config=self.model.config)
         if self.growing_cache:
-            # a lone row with fast-forward or drafts feeds several tokens a pass, which SDPA reads in the
-            # model's format: its keys stay as they are
-            several = b == 1 and (self.fast_forward or self.draft_tokens > 0)
-            ours = getattr(self.model.config, "_attn_implementation", None) == DECODE_ATTENTION  # CPU only
-            keys = torch.float32 if self.fp32_keys and ours and not several else None
-            cache = growing(cache, self.max_new_tokens + self.draft_tokens + 1, key_dtype=keys)
+            cache = growing(cache, self.max_new_tokens + self.draft_tokens + 1)
         logits = self._forward(ids, mask, positions, cache).logits[:, -1, :].float()
         t = Timings(prefill_tokens=sum(len(s) for s in suffixes), prefix_reused=p * b)
         t.prefill_s = time.perf_counter() - start
