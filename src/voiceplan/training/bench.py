@@ -8,9 +8,10 @@ project's previous path (voiceplan.training.loss, fp32, batch 2 x 4 accumulation
 time: bf16 autocast, the shared prefix (voiceplan.training.batching), one micro-batch of 8 instead of 2 x 4,
 the rows' pass after the prefix as plain causal attention (voiceplan.training.prefix_attention), one thread.
 Model FLOPs are counted on the tokens each variant actually computes (the shared prefix once, padding
-included), as 2 (forward) + 2 (input gradients) FLOPs per weight and token for the frozen linear layers, the LM head on the positions the variant projects, and the attention scores; they are reported as a
-share of the GEMM rate measured in the same run at the model's shape. A fixed batch checks that the variants
-compute the same loss.
+included), as 2 (forward) + 2 (input gradients) FLOPs per weight and token for the frozen linear layers, the
+LM head on the positions the variant projects, and the attention scores; they are reported as a share of the
+GEMM rate measured in the same run at the model's shape. A fixed batch checks that the variants compute the
+same loss.
 """
 from __future__ import annotations
 
