@@ -20,7 +20,7 @@ export PATH := $(CURDIR)/$(BIN):$(PATH)
 .PHONY: setup repro test bench gpu ui screenshot params system-deps clean-venv help
 
 help:
-	@echo "make repro   set up, then run the whole DVC pipeline (profile from params.yaml: quick)"
+	@echo "make repro   set up, then run the whole DVC pipeline (profile from params.yaml: full, the shipped adapter)"
 	@echo "make test    set up, then the test suite (includes a smoke-profile dvc repro)"
 	@echo "make bench   speed/memory benchmarks -> reports/bench/"
 	@echo "make gpu     the paper's setting trained and scored on one GPU -> reports/gpu/<device>/ (PHI3=DIR: local Phi-3)"

@@ -916,7 +916,7 @@ noise:
     splits:
     - gpsr2024_seen
     - gpsr2024_unseen
-    sample_size: 10
+    sample_size: 100
     snr_db: null
     noise_kind: white
     out_dir: data/spoken
@@ -935,10 +935,16 @@ model:
   load_in_4bit: false
   chat_template: ChatML
 adaptation:
-  name: lora_gcd
+  name: lora_fewshot_gcd
   lora: true
   gcd: true
-  fewshot: null
+  fewshot:
+    k: 3
+    ngram_range:
+    - 1
+    - 2
+    sublinear_tf: true
+    lowercase: true
 prompt:
   name: compact
   robot_name: Bob
@@ -986,34 +992,40 @@ train:
   target_modules: all-linear
   learning_rate: 0.001
   lr_scheduler: constant_with_warmup
-  warmup_steps: 5
+  warmup_steps: 10
   weight_decay: 0.0
-  batch_size: 2
-  grad_accum: 4
+  batch_size: 8
+  grad_accum: 1
   optim: auto
   max_length: 1536
   gradient_checkpointing: auto
   dtype: auto
   threads: null
-  eval_every: 25
-  save_every: null
-  patience: 4
+  eval_every: 100
+  save_every: 25
+  patience: 5
   min_delta: 0.0
-  max_epochs: 50
+  max_epochs: 3
   max_steps: null
-  budget_minutes: 26
+  budget_minutes: null
   data: data/noisy/train.jsonl
-  clean_copies: false
+  clean_copies: true
   limit: null
   exclude_splits: []
   dev:
-    per_split: 8
+    per_split: 30
     seed: 0
-  work_dir: checkpoints/smollm2-135m-lora
+  work_dir: checkpoints/smollm2-135m-lora-full
   out_dir: models/smollm2-135m-lora
   save_total_limit: 2
   resume_root: resume
-  fewshot: null
+  fewshot:
+    k: 3
+    ngram_range:
+    - 1
+    - 2
+    sublinear_tf: true
+    lowercase: true
   share_prefix: true
 eval:
   splits:
@@ -1037,28 +1049,28 @@ eval:
   - fewshot
   - fewshot_gcd
   trained_adaptations:
+  - lora_fewshot_gcd
+  ablation_adaptations:
   - lora
   - lora_gcd
-  ablation_adaptations:
   - lora_fewshot
-  - lora_fewshot_gcd
   spoken_adaptations:
-  - lora_gcd
-  adaptation: lora_gcd
+  - lora_fewshot_gcd
+  adaptation: lora_fewshot_gcd
   split: gpsr2024_seen
   wer: 0.0
   spoken: false
   llm_sample:
-    wer: 8
+    wer: 100
     clean:
-      gpsr_train: 5
-      egpsr_train: 5
-      gpsr2024_seen: 15
-      gpsr2024_unseen: 15
-      alfred_train: 5
-      alfred_valid_seen: 10
-      alfred_valid_unseen: 10
-    operator: 24
+      gpsr_train: 100
+      egpsr_train: 100
+      gpsr2024_seen: null
+      gpsr2024_unseen: null
+      alfred_train: 100
+      alfred_valid_seen: null
+      alfred_valid_unseen: null
+    operator: null
   out_dir: reports/metrics/eval
   plans_dir: data/plans
 report:
@@ -1099,7 +1111,7 @@ tracking:
   uri: null
   experiment_prefix: voiceplan
 profile:
-  name: quick
+  name: full
   sizes:
     gpsr_train: 962
     egpsr_train: 821
@@ -1111,14 +1123,14 @@ profile:
     operator_egpsr: 119
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
-    spoken_per_split: 10
-    llm_point: 8
-    llm_operator: 24
+    spoken_per_split: 100
+    llm_point: 100
+    llm_operator: null
     llm_eval:
-      gpsr_train: 5
-      egpsr_train: 5
-      gpsr2024_seen: 15
-      gpsr2024_unseen: 15
-      alfred_train: 5
-      alfred_valid_seen: 10
-      alfred_valid_unseen: 10
+      gpsr_train: 100
+      egpsr_train: 100
+      gpsr2024_seen: null
+      gpsr2024_unseen: null
+      alfred_train: 100
+      alfred_valid_seen: null
+      alfred_valid_unseen: null

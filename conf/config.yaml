@@ -16,9 +16,10 @@ defaults:
   - report: default
   - limits: default                 # bounds on one input's work in the CLI tools
   - _self_
-  # last, so a profile may also set other groups' knobs: smoke (tests) | quick (CPU default, `make repro`)
-  # | paper (Table I sizes, full budget)
-  - profile: quick
+  # last, so a profile may also set other groups' knobs: smoke (tests) | full (the default, `make repro`:
+  # the shipped adapter's recipe, evaluated at issue 19's sizes) | quick (a 30-minute demonstration of the
+  # recipe) | cpu_full | paper (Table I sizes, full budget) | gpu
+  - profile: full
   # Hydra's launcher runs the points of a multirun (-m): basic (one after another, here) by default;
   # hydra/launcher=joblib (parallel on this machine), submitit_local, submitit_slurm or slurm_example (a cluster)
   - override hydra/launcher: basic

@@ -1,6 +1,7 @@
 # @package _global_
-# The CPU default behind `make repro`: full-size command generation and ALFRED conversion (cheap),
-# and small budgets for the expensive LLM stages.
+# A 30-minute demonstration (`dvc exp run -S profile=quick`): full-size command generation and ALFRED conversion
+# (cheap), a wall-clock training budget and small samples for the expensive LLM stages. Not the default: that is
+# profile full (conf/config.yaml), which evaluates the shipped adapter.
 defaults:
   - override /prompt: compact   # 618 prompt tokens an example against the JSON map's 757 (SmolLM2): 17 % fewer a step
 profile:

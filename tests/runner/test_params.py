@@ -74,3 +74,19 @@ def test_profile_full_evaluates_at_full_size(root):
     measured = (set(evaluation["untrained_adaptations"]) | set(evaluation["trained_adaptations"])
                 | set(evaluation["ablation_adaptations"]))
     assert rows == measured, "every Fig. 5 row is measured by a matrix, and every measured adaptation drawn"
+
+
+def test_default_profile_is_the_shipped_adapters(root):
+    """`make repro` runs params.yaml: the default is profile full (issue 19), which trains by epochs with early
+    stopping, not by a wall clock, and whose adapter directory git tracks (the .gitignore exception), so a fresh
+    clone evaluates the shipped adapter instead of retraining."""
+    import subprocess
+
+    import yaml
+
+    params = yaml.safe_load((root / "params.yaml").read_text())
+    assert params["profile"]["name"] == "full"
+    assert params["train"]["budget_minutes"] is None and params["train"]["patience"] > 0
+    adapter = params["train"]["out_dir"]
+    ignored = subprocess.run(["git", "check-ignore", "-q", f"{adapter}/adapter_model.safetensors"], cwd=root)
+    assert ignored.returncode == 1, f"{adapter} must not be git-ignored: the adapter ships in git"
