@@ -110,6 +110,9 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
         assert bar["sr_alfred_valid_seen"]["status"] == "within the interval"
         assert bar["ambition_gpsr2024"]["status"] == "missed" and bar["ambition_gpsr2024"]["n"] == 40
         assert bar["empty_wer_1"]["status"] is None and bar["empty_wer_1"]["ours"] is None
+        # operator commands within 5 points of the generated split of the same arena: 0.375 - 0.75 is far below
+        gap = bar["operator_gap_gpsr2018"]
+        assert gap["ours"] == pytest.approx(-0.375) and gap["n"] == 44 and gap["status"] == "missed"
         assert "## Our targets for the shipped planner" in text and "| SR ALFRED valid seen | 55.0 % | 50.0 %" in text
         assert "| llm operator_gpsr2018 | 24 | 0.375 [0.21, 0.57] |" in text
         assert "| rule operator_gpsr2018 | 317 | 0.114 [0.08, 0.15] |" in text

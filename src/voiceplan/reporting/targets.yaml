@@ -53,3 +53,13 @@ claims:
     label: our ambition beyond the paper, SR on gpsr2024 clean commands (seen and unseen)
     value: 0.90
     ours: {source: llm, metric: sr, reduce: mean, splits: [gpsr2024_seen, gpsr2024_unseen]}
+  operator_gap_gpsr2018:
+    label: "operator commands against generated ones, gpsr2018 arena: SR operator_gpsr2018 - gpsr2024_seen (points; at most 5 below)"
+    value: -0.05
+    unit: points
+    ours: {source: llm, metric: sr, reduce: drop, splits: [operator_gpsr2018, gpsr2024_seen]}
+  operator_gap_robocup2024:
+    label: "operator commands against generated ones, robocup2024 arena: SR operator_robocup2024 - gpsr2024_unseen (points; at most 5 below)"
+    value: -0.05
+    unit: points
+    ours: {source: llm, metric: sr, reduce: drop, splits: [operator_robocup2024, gpsr2024_unseen]}
