@@ -143,6 +143,35 @@ def test_prepared_checkpoint_is_plain_and_seeded(tiny_cfg, tmp_path):
     assert a.keys() == b.keys() and all(torch.equal(a[k], b[k]) for k in a)
 
 
+@pytest.mark.slow
+def test_prepared_checkpoint_does_not_depend_on_the_shell(tiny_cfg, tmp_path):
+    """The same bytes with HF_HUB_OFFLINE set and unset: transformers writes the tokenizer's `local_files_only`
+    into tokenizer_config.json, so a fresh clone's `make repro` (no variable) found `train` and every LLM point
+    stale against a lock written with it. Subprocesses, because huggingface_hub reads the variable at import."""
+    import hashlib
+    import json
+    import os
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[2]
+    script = ("import json, sys; from voiceplan.llm.models import build_checkpoint; "
+              "build_checkpoint(json.loads(sys.argv[1]), sys.argv[2])")
+    digests = []
+    for offline in ("1", None):
+        env = {k: v for k, v in os.environ.items() if k != "HF_HUB_OFFLINE"}
+        env.update({"PYTHONPATH": str(root / "src"), "TQDM_DISABLE": "1"})
+        if offline:
+            env["HF_HUB_OFFLINE"] = offline
+        out = tmp_path / f"offline-{offline}"
+        subprocess.run([sys.executable, "-c", script, json.dumps(tiny_cfg), str(out)], env=env, check=True,
+                       capture_output=True, timeout=300)
+        digests.append({f.name: hashlib.sha256(f.read_bytes()).hexdigest() for f in sorted(out.iterdir())})
+    assert digests[0] == digests[1]
+    assert json.loads((tmp_path / "offline-None" / "tokenizer_config.json").read_text()).get("local_files_only")
+
+
 def test_checkpoint_folder_is_replaced_atomically(tmp_path):
     from voiceplan.io import atomic_dir
 

@@ -187,11 +187,23 @@ def load_model(model_cfg: Mapping[str, Any], *, adapter: str | Path | None = Non
 
 # --- building the checkpoint (stage prepare_model) ------------------------------------------------------
 
+def _local_tokenizer(gguf: Path) -> "PreTrainedTokenizerBase":
+    """The tokenizer of a local GGUF file, read with `local_files_only=True` whatever the environment says.
+
+    transformers writes that flag into the saved `tokenizer_config.json`, and it follows `HF_HUB_OFFLINE` unless
+    given: the checkpoint's bytes (and with them every stage that depends on it, `train` first) would change
+    with the shell the stage ran in. A fresh clone's `make repro` without the variable found `train` stale.
+    """
+    from transformers import AutoTokenizer
+
+    return AutoTokenizer.from_pretrained(gguf.parent, gguf_file=gguf.name, local_files_only=True)
+
+
 def _gguf_model(model_cfg: Mapping[str, Any]) -> tuple["PreTrainedModel", "PreTrainedTokenizerBase", dict]:
-    from transformers import AutoModelForCausalLM, AutoTokenizer
+    from transformers import AutoModelForCausalLM
 
     path, actual = verified_file(str(model_cfg["source"]), model_cfg.get("sha256"))
-    tokenizer = AutoTokenizer.from_pretrained(path.parent, gguf_file=path.name)
+    tokenizer = _local_tokenizer(path)
     model = AutoModelForCausalLM.from_pretrained(path.parent, gguf_file=path.name, dtype=torch.float32)
     # transformers marks a model read from GGUF as quantized and refuses to save or train it; the weights
     # are already dequantised to fp32, so the marker is all there is to clear
@@ -203,10 +215,10 @@ def _gguf_model(model_cfg: Mapping[str, Any]) -> tuple["PreTrainedModel", "PreTr
 
 
 def _random_model(model_cfg: Mapping[str, Any]) -> tuple["PreTrainedModel", "PreTrainedTokenizerBase", dict]:
-    from transformers import AutoTokenizer, LlamaConfig, LlamaForCausalLM
+    from transformers import LlamaConfig, LlamaForCausalLM
 
     path, _ = verified_file(str(model_cfg["tokenizer"]), model_cfg.get("sha256"))
-    tokenizer = AutoTokenizer.from_pretrained(path.parent, gguf_file=path.name)
+    tokenizer = _local_tokenizer(path)
     config = LlamaConfig(**dict(model_cfg["config"]), vocab_size=len(tokenizer),
                          bos_token_id=tokenizer.bos_token_id, eos_token_id=tokenizer.eos_token_id,
                          pad_token_id=tokenizer.pad_token_id if tokenizer.pad_token_id is not None
