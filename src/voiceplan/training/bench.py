@@ -212,7 +212,8 @@ def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 5, warmup
     from voiceplan.llm.models import ModelUnavailable, check_available, pick_dtype
     from voiceplan.llm.numerics import choose_dtype
     from voiceplan.planners.llm import pipeline_config
-    from voiceplan.training.data import load_training_data, to_records
+    from voiceplan.llm.fewshot import fewshot_k
+    from voiceplan.training.data import load_training_data, retrieved_shots, to_records
     from voiceplan.training.sft import TrainSpec, drop_long
 
     cfg = cfg if cfg is not None else pipeline_config()
@@ -232,8 +233,12 @@ def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 5, warmup
     import random
 
     pool = random.Random(int(cfg.seed)).sample(data.train, min(len(data.train), 4 * n_examples))
-    records, _ = drop_long(to_records(pool, tokenizer, OmegaConf.to_container(cfg.prompt, resolve=True)),
-                           tokenizer, spec.max_length)
+    prompt_cfg = OmegaConf.to_container(cfg.prompt, resolve=True)
+    fewshot = OmegaConf.to_container(cfg.train.fewshot, resolve=True) if cfg.train.get("fewshot") else None
+    # the recipe's own prompts: with train.fewshot (profile full) each carries the k nearest training plans,
+    # retrieved from the whole training split as the train stage does (training.run)
+    shots = retrieved_shots(pool, data.train, fewshot, prompt_cfg) if fewshot else None
+    records, _ = drop_long(to_records(pool, tokenizer, prompt_cfg, shots=shots), tokenizer, spec.max_length)
     # the examples of the largest prefix group, as a long run's micro-batches are
     groups: dict[str, list[dict[str, str]]] = {}
     for r in records:
@@ -241,6 +246,9 @@ def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 5, warmup
     records = max(groups.values(), key=len)[:n_examples]
     threads = torch.get_num_threads()
     result: dict[str, Any] = {"model": model_cfg["name"], "examples": len(records), "steps_per_variant": steps,
+                              "retrieved_examples": fewshot_k(fewshot) if fewshot else 0,
+                              "prompt_tokens_mean": round(sum(len(tokenizer(r["prompt"])["input_ids"])
+                                                              for r in records) / max(1, len(records)), 1),
                               "untimed_warmup_steps": warmup,
                               "dtype_auto": choose_dtype("auto").record(),
                               "auto_compute_dtype": str(pick_dtype("auto")).removeprefix("torch."),
