@@ -209,10 +209,10 @@ def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 5, warmup
     activation size, oneDNN's kernels for new shapes), and a long run lives in the steady state."""
     from omegaconf import OmegaConf
 
+    from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.models import ModelUnavailable, check_available, pick_dtype
     from voiceplan.llm.numerics import choose_dtype
     from voiceplan.planners.llm import pipeline_config
-    from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.training.data import load_training_data, retrieved_shots, to_records
     from voiceplan.training.sft import TrainSpec, drop_long
 
