@@ -46,7 +46,15 @@ def _hashes(repo: Path) -> dict[str, str]:
 
 
 def _temps(repo: Path) -> list[Path]:
-    return [p for folder in ("data", "reports") for p in (repo / folder).rglob(".*.tmp")]
+    """Hidden temp files under data/ and reports/; a folder DVC removes mid-walk (it deletes a stage's outputs
+    before running it) counts as holding none at this poll (CI on a slow host failed in the walk)."""
+    found: list[Path] = []
+    for folder in ("data", "reports"):
+        try:
+            found += (repo / folder).rglob(".*.tmp")
+        except FileNotFoundError:
+            continue
+    return found
 
 
 def _statuses(env: dict[str, str], stage: str) -> list[str]:
