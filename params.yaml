@@ -981,6 +981,8 @@ decoding:
   prefix_cache: true
   fast_forward: false
   draft_tokens: 0
+  draft_plan: null
+  draft_plan_tokens: 96
   grammar:
     text_max_chars: 80
     info_max_chars: 40

@@ -7,6 +7,8 @@ max_new_tokens: 192     # the longest ground-truth plan is 137 SmolLM2 tokens
 prefix_cache: true      # the prompt's shared start (system text) is read once; its KV cache is reused
 fast_forward: false     # batch 1: feed the tokens the grammar forces in one pass (README: measured gain)
 draft_tokens: 0         # batch 1: tokens guessed by prompt lookup, checked in the same pass (0: off; README)
+draft_plan: null        # batch 1 with drafts: a planner whose plan is also checked as a guess (robot.yaml: rule)
+draft_plan_tokens: 96   # the most tokens of that guess checked in one pass (a plan: 40-140 SmolLM2 tokens)
 grammar:                # bounds of the per-arena plan grammar (voiceplan.llm.grammar)
   text_max_chars: 80    # `text` (ground truth: at most 33)
   info_max_chars: 40    # `object_info`, `person_info` (ground truth: at most 23)

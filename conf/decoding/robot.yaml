@@ -6,3 +6,5 @@ defaults:
   - _self_
 fast_forward: true      # the tokens the grammar forces go in the same pass as the token chosen
 draft_tokens: 6         # and up to 6 tokens guessed by prompt lookup, kept while the model agrees (probe: README)
+draft_plan: rule        # and a whole plan guessed by the rule parser (voiceplan.planners.rule), checked in the
+                        # prompt's own pass: one pass for a plan the model agrees with (README: measured gain)

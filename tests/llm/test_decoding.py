@@ -99,6 +99,40 @@ def test_drafts_change_no_token(tiny, arena, prompts, gcd):
         assert drafting.timings.decode_steps <= plain.timings.decode_steps
 
 
+@pytest.mark.parametrize("gcd", [False, True])
+def test_a_hinted_answer_changes_no_token(tiny, arena, prompts, gcd):
+    """A hint (a guessed answer) only decides how many positions a pass scores: the right answer, one with a
+    token changed half-way, another prompt's answer and nonsense all give the tokens of decoding without one
+    (fp32). The right answer, given whole, is checked in the prompt's own pass: no pass after it."""
+    grammar = grammar_for(arena, tiny.model, tiny.tokenizer) if gcd else None
+    plain = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=96,
+                    fast_forward=True)
+    hinted = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=96,
+                     fast_forward=True, draft_tokens=6)
+    answers = [plain.generate([p], grammar)[0] for p in prompts]
+    assert any(a.stopped for a in answers) or not gcd
+    for k, (p, want) in enumerate(zip(prompts, answers)):
+        right = want.token_ids
+        changed = right[:len(right) // 2] + [(right[len(right) // 2] + 1) % 1000] + right[len(right) // 2 + 1:]
+        for hint in (right, changed, answers[(k + 1) % len(answers)].token_ids, [5, 6, 7, 8] * 5):
+            steps = hinted.timings.decode_steps
+            got = hinted.generate([p], grammar, hint=hint)[0]
+            assert (got.token_ids, got.stopped, got.text) == (want.token_ids, want.stopped, want.text)
+            if hint is right and want.stopped:
+                assert hinted.timings.decode_steps == steps
+
+
+def test_drafts_follow_the_hint_where_the_answer_meets_it(tiny):
+    dec = decoder(tiny, draft_tokens=3)
+    dec.hint_tokens = 4
+    hint = [1, 2, 3, 4, 5, 1, 2, 6, 7, 8]
+    assert dec._follow_hint(hint, [1, 2], None) == [3, 4, 5, 1]        # "1 2" nearest the answer's length (2)
+    assert dec._follow_hint(hint, [9, 9, 9, 9, 9, 1, 2], None) == [6, 7, 8]   # the later "1 2" is nearer
+    assert dec._follow_hint(hint, [9, 9, 4], None) == [5, 1, 2, 6]     # one token of the tail is enough
+    assert dec._follow_hint(hint, [9, 9], None) == [] and dec._follow_hint([], [1], None) == []
+    assert dec._follow_hint(hint, [7, 8], None) == []                  # the hint has nothing after it
+
+
 def test_growing_cache_holds_what_concatenation_holds():
     """The decoder's cache layers write into spare room instead of concatenating; appends, a crop (drafts cut
     back), rows leaving and a batch repeat leave the same keys and values as transformers' DynamicCache."""

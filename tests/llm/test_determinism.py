@@ -67,3 +67,23 @@ def test_the_thread_count_does_not_change_the_plans(tiny_cfg: dict[str, Any], tm
     plain `dvc repro` gives a point every core: both must write the same plan file."""
     one, two = (_plan_in_process(tiny_cfg, tmp_path, f"threads_{n}", n) for n in ("1", "2"))
     assert one == two and one.count(b"\n") == len(COMMANDS)
+
+
+def test_the_rule_parsers_plan_as_a_guess_changes_no_plan(tiny_cfg: dict[str, Any]) -> None:
+    """The robot's decoding checks the rule parser's plan as a guess (`draft_plan: rule`); the plans are the
+    model's own: the same as with prompt lookup alone (fp32, where passes of any length round alike)."""
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.planners.cli import draft_planner
+    from voiceplan.planners.llm import robot_decoding
+    from voiceplan.planners.registry import get_planner
+
+    arena = load_arena(ENV)
+    robot = robot_decoding()
+    name = robot.pop("draft_plan")
+    options = {"model": tiny_cfg["checkpoint"], "adaptation": "gcd", "dtype": "fp32", **robot}
+    lookup = get_planner("llm", arena, **options)
+    guessed = get_planner("llm", arena, drafter=draft_planner(name, arena), **options)
+    hints = [guessed.hint_ids([c], None) for c in COMMANDS]
+    assert sum(h is not None for h in hints) >= len(COMMANDS) // 2   # the rule parser planned most of them
+    for command in COMMANDS:
+        assert guessed.plan([command]).to_record(0) == lookup.plan([command]).to_record(0)

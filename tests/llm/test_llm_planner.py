@@ -136,5 +136,5 @@ def test_robot_decoding_overrides_known_settings_only():
     from voiceplan.training.fingerprint import SPEED_ONLY_DECODING
 
     robot = robot_decoding()
-    assert robot["fast_forward"] is True and robot["draft_tokens"] > 0
+    assert robot["fast_forward"] is True and robot["draft_tokens"] > 0 and robot["draft_plan"] == "rule"
     assert set(robot) <= set(conf_group("decoding", "default")) and set(robot) <= set(SPEED_ONLY_DECODING)

@@ -38,7 +38,7 @@ def test_every_field_is_written(tiny_cfg: dict[str, Any], bench_data: Path, tmp_
     assert "skipped" not in result, result
     for path in ("naive_fp32_one_at_a_time", "batched", "batched_gcd", "batched_gcd_no_prefix_cache",
                  "deployed_batch1_gcd_latency", "deployed_batch1_gcd_fast_forward_latency",
-                 "deployed_batch1_gcd_robot_latency"):
+                 "deployed_batch1_gcd_lookup_latency", "deployed_batch1_gcd_robot_latency"):
         assert path in result, path
     assert set(result["batched_gcd_by_batch_size"]) == {"2", "4"}
     for row in result["batched_gcd_by_batch_size"].values():
@@ -46,7 +46,11 @@ def test_every_field_is_written(tiny_cfg: dict[str, Any], bench_data: Path, tmp_
     assert {"p50_s", "p90_s"} <= set(result["deployed_batch1_gcd_fast_forward_latency"])
     robot = result["deployed_batch1_gcd_robot_latency"]
     assert {"p50_s", "p90_s", "passes"} <= set(robot) and robot["decoding"]["draft_tokens"] > 0
-    assert robot["passes"] <= result["deployed_batch1_gcd_fast_forward_latency"]["passes"]
+    assert robot["decoding"]["draft_plan"] == "rule"   # the robot's decoding checks the rule parser's plan too
+    assert {"passes_per_command_median", "commands_without_a_pass"} <= set(robot)
+    # every pass makes at least the one choice a pass without drafts makes
+    for drafting in (robot, result["deployed_batch1_gcd_lookup_latency"]):
+        assert drafting["passes"] <= result["deployed_batch1_gcd_fast_forward_latency"]["passes"]
     assert {"dtype", "reason", "cpu_model", "flags_seen"} <= set(result["dtype_choice"])
     agreement = result["agreement_with_naive"]
     assert "batched_fp32_vs_naive_fp32" in agreement and "batched_gcd_vs_naive_fp32" in agreement

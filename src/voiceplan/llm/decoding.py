@@ -15,6 +15,12 @@ the last few tokens in the prompt or the plan so far (a plan mostly copies names
 the retrieved examples' plans). One pass then scores every guessed position; the guesses are kept as long as
 each is the (grammar-masked) argmax of the position before it, and the cache is cut back to the last kept
 token. A pass of a few more tokens costs about what a pass of one does at batch 1 (the weights are read once).
+A lone row may also bring a `hint`: a whole plan guessed by a cheap planner (the rule parser on the robot's
+path, `decoding.draft_plan`), as tokens. Its first tokens (as many as the grammar takes, up to `hint_tokens`)
+go into the prompt's own pass, so a plan the model agrees with is checked there, in one pass with the prompt;
+after a miss the drafts follow the hint again where the plan so far meets it, else prompt lookup. Without a
+hint the prompt's pass carries the tokens the grammar forces at the start. Either way the tokens are the
+model's own choices: a guess only decides how many positions one pass scores.
 The KV cache's layers grow into spare room (`growing`) rather than by concatenation.
 """
 from __future__ import annotations
@@ -133,6 +139,7 @@ class Decoder:
     fast_forward: bool = False           # feed grammar-forced tokens in one pass (batch 1: the robot's path)
     draft_tokens: int = 0                # batch 1: tokens guessed by prompt lookup and checked in one pass (0: off)
     draft_ngram: int = 3                 # the longest tail matched to find the guess (shorter ones after)
+    hint_tokens: int = 96                # batch 1: the most tokens of a hinted plan checked in one pass
     min_prefix: int = 16                 # shorter shared prefixes are not worth a cache
     growing_cache: bool = True           # write new positions into spare room instead of concatenating
     _prefixes: "OrderedDict[tuple[int, ...], Any]" = field(default_factory=OrderedDict, repr=False)
@@ -171,25 +178,30 @@ class Decoder:
         return cache
 
     def generate(self, prompts: Sequence[Sequence[int]], grammar: Any = None,
-                 shared_prefix: Sequence[int] | None = None) -> list[Generation]:
+                 shared_prefix: Sequence[int] | None = None,
+                 hint: Sequence[int] | None = None) -> list[Generation]:
         """Greedy answers to `prompts` (token ids), as one batch. The prefix reused is the longer of
         `shared_prefix` (when every prompt starts with it) and what all prompts of the batch share.
         `grammar` (voiceplan.llm.grammar.Grammar) constrains every row; rows leave the batch when done.
+        `hint`: a guessed answer's tokens, used by a lone drafting row only (see the module doc).
         On the CPU the attention is voiceplan.llm.attention's while it runs (a decode step's one query)."""
         from voiceplan.llm.attention import decoding_attention
 
         with decoding_attention(self.model), torch.inference_mode():
-            return self._generate(prompts, grammar, shared_prefix)
+            return self._generate(prompts, grammar, shared_prefix, list(hint or []))
 
     def _generate(self, prompts: Sequence[Sequence[int]], grammar: Any,
-                  shared_prefix: Sequence[int] | None) -> list[Generation]:
+                  shared_prefix: Sequence[int] | None, hint: list[int]) -> list[Generation]:
         from transformers import DynamicCache
 
         start = time.perf_counter()
         b = len(prompts)
+        drafting = b == 1 and self.draft_tokens > 0
+        constraint = grammar.start(b) if grammar is not None else None
+        opening = self._opening(hint, constraint) if drafting else []   # checked in the prompt's own pass
         p = self._prefix_length(prompts, shared_prefix)
         pad = self.tokenizer.pad_token_id if self.tokenizer.pad_token_id is not None else min(self.stop_ids)
-        suffixes = [list(x[p:]) for x in prompts]
+        suffixes = [list(x[p:]) + opening for x in prompts]
         width = max(len(s) for s in suffixes)
         ids = torch.full((b, width), pad, dtype=torch.long)
         mask = torch.zeros((b, p + width), dtype=torch.long)
@@ -209,14 +221,17 @@ class Decoder:
             cache = DynamicCache(config=self.model.config)
         if self.growing_cache:
             cache = growing(cache, self.max_new_tokens + self.draft_tokens + 1)
-        logits = self._forward(ids, mask, positions, cache).logits[:, -1, :].float()
+        if drafting:
+            logits = self._forward(ids, mask, positions, cache, keep=len(opening) + 1).logits[0].float()
+        else:
+            logits = self._forward(ids, mask, positions, cache).logits[:, -1, :].float()
         t = Timings(prefill_tokens=sum(len(s) for s in suffixes), prefix_reused=p * b)
         t.prefill_s = time.perf_counter() - start
 
         decode_start = time.perf_counter()
-        constraint = grammar.start(b) if grammar is not None else None
-        if b == 1 and self.draft_tokens > 0:
-            row = self._decode_drafting(list(prompts[0]), logits, cache, mask, positions[:, -1], constraint, t)
+        if drafting:
+            row = self._decode_drafting(list(prompts[0]), logits, cache, mask, positions[:, -1] - len(opening),
+                                        constraint, t, opening, hint)
             return self._finish([row], t, start, decode_start)
         alive = list(range(b))                   # batch position -> row
         last_pos = positions[:, -1]
@@ -268,16 +283,25 @@ class Decoder:
             g.text = self.tokenizer.decode(g.token_ids, skip_special_tokens=True)
         return rows
 
+    def _opening(self, hint: list[int], constraint: Any) -> list[int]:
+        """What the prompt's own pass also checks: the hint's first tokens as far as the grammar takes them,
+        else the tokens the grammar forces at the start."""
+        if constraint is None:
+            return hint[:self.hint_tokens]
+        guess = hint[:constraint.valid_prefix(0, hint[:self.hint_tokens])]
+        return guess or constraint.forced(0)[:self.hint_tokens]
+
     def _decode_drafting(self, prompt: list[int], logits: torch.Tensor, cache: Any, mask: torch.Tensor,
-                         last_pos: torch.Tensor, constraint: Any, t: Timings) -> Generation:
-        """Greedy decoding of a lone row with prompt-lookup drafts (see the module doc).
+                         last_pos: torch.Tensor, constraint: Any, t: Timings, draft: list[int],
+                         hint: list[int]) -> Generation:
+        """Greedy decoding of a lone row with drafts (see the module doc).
 
         Each pass feeds what is chosen but not yet cached (`pending`: a token and what the grammar forces after
         it) and then the draft; `logits` holds a row for the position after `pending` and one after each drafted
-        token. The same choices as without drafts, and at most `max_new_tokens` of them (as the batch loop)."""
+        token (the first `logits`: the prompt's pass, which carried `draft`). The same choices as without drafts,
+        and at most `max_new_tokens` of them (as the batch loop)."""
         dev = self.device
         generated: list[int] = []
-        draft: list[int] = []
         choices = 0
         while True:
             taken, pending, stopped, made = self._check_draft(logits, draft, constraint, t,
@@ -292,7 +316,8 @@ class Decoder:
             last_pos = last_pos + len(taken)
             if stopped or choices >= self.max_new_tokens:
                 return Generation(generated, "", stopped)
-            draft = self._draft(prompt + generated, constraint, self.draft_tokens)
+            draft = self._follow_hint(hint, generated, constraint) or self._draft(prompt + generated, constraint,
+                                                                                  self.draft_tokens)
             feed = pending + draft
             step_ids = torch.tensor([feed], device=dev)
             mask = torch.cat([mask, torch.ones((1, len(feed)), dtype=mask.dtype, device=dev)], dim=1)
@@ -342,6 +367,24 @@ class Decoder:
             tokens.extend(forced)
         t.grammar_s += time.perf_counter() - g
         return tokens, more
+
+    def _follow_hint(self, hint: list[int], generated: list[int], constraint: Any) -> list[int]:
+        """The hint's continuation where the plan so far meets it: after the hint's occurrence of the plan's
+        last n tokens (n = draft_ngram down to 1) nearest to the plan's own length, up to `hint_tokens`, cut
+        where the grammar would refuse it; [] when the plan has left the hint."""
+        if not hint or not generated:
+            return []
+        here = len(generated)
+        for n in range(min(self.draft_ngram, here), 0, -1):
+            tail = generated[-n:]
+            ends = [i + n for i in range(len(hint) - n) if hint[i:i + n] == tail]
+            if ends:
+                end = min(ends, key=lambda e: (abs(e - here), e))
+                guess = hint[end:end + self.hint_tokens]
+                if constraint is not None:
+                    guess = guess[:constraint.valid_prefix(0, guess)]
+                return guess
+        return []
 
     def _draft(self, context: list[int], constraint: Any, limit: int) -> list[int]:
         """Prompt lookup: the tokens after the latest earlier occurrence of the context's last n tokens

@@ -74,10 +74,17 @@ def make_planner(args: argparse.Namespace, arena: Any) -> Any:
     from voiceplan.planners.llm import robot_decoding
 
     decoding = robot_decoding() if args.input is None else {}   # one command: the robot's path
+    drafter = draft_planner(decoding.pop("draft_plan", None), arena, limits)
     try:
-        return get_planner("llm", arena, limits=limits, **llm_options, **decoding)
+        return get_planner("llm", arena, limits=limits, drafter=drafter, **llm_options, **decoding)
     except ModelUnavailable as exc:
         raise PlannerUnavailable(str(exc)) from None
+
+
+def draft_planner(name: str | None, arena: Any, limits: Any = None) -> Any:
+    """The planner whose plans seed the LLM's drafts on the robot's path (`decoding.draft_plan`: a planner's
+    name, or null for none); only a guess, which the LLM checks token by token (voiceplan.llm.decoding)."""
+    return get_planner(str(name), arena, limits=limits) if name else None
 
 
 class PlannerUnavailable(ValueError):

@@ -24,8 +24,8 @@ from voiceplan.llm.decoding import Decoder, common_prefix
 from voiceplan.llm.fewshot import Retriever, Shot, fewshot_k, retriever_for
 from voiceplan.llm.loading import load_or_explain
 from voiceplan.llm.models import LoadedModel
-from voiceplan.llm.prompt import bound_hypotheses, end_of_turn, render_prompt
-from voiceplan.planners.base import PlanResult
+from voiceplan.llm.prompt import bound_hypotheses, end_of_turn, plan_text, render_prompt
+from voiceplan.planners.base import Planner, PlanResult
 from voiceplan.planners.request import refusal
 from voiceplan.plans.parse import PlanError, parse_plan
 
@@ -40,8 +40,10 @@ class LLMPlanner:
     def __init__(self, arena: Arena | None, *, loaded: LoadedModel, gcd: bool, prompt_cfg: Mapping[str, Any],
                  max_new_tokens: int = 192, batch_size: int = 16, prefix_cache: bool = True,
                  fast_forward: bool = False, draft_tokens: int = 0, grammar: Mapping[str, Any] | None = None,
-                 retriever: Retriever | None = None, shots: int = 0, limits: Limits | None = None) -> None:
+                 retriever: Retriever | None = None, shots: int = 0, limits: Limits | None = None,
+                 drafter: Planner | None = None, draft_plan_tokens: int = 96) -> None:
         self.arena = arena
+        self.drafter = drafter   # a cheap planner whose plan is checked as a guess (batch 1 with drafts only)
         self.limits = limits or default_limits()
         self.retriever = retriever
         self.shots = max(0, int(shots)) if retriever is not None else 0
@@ -52,7 +54,8 @@ class LLMPlanner:
         tok = loaded.tokenizer
         self.decoder = Decoder(loaded.model, tok, stop_ids=stop_ids(tok), max_new_tokens=int(max_new_tokens),
                                prefix_cache=prefix_cache, fast_forward=fast_forward,
-                               draft_tokens=max(0, int(draft_tokens)))
+                               draft_tokens=max(0, int(draft_tokens)),
+                               hint_tokens=max(0, int(draft_plan_tokens)))
         options = dict(grammar or {})
         # the grammar's bounds on free text, applied without GCD too (after parsing): a `say` is what a command
         # can ask, not a speech a transcript dictates
@@ -103,10 +106,23 @@ class LLMPlanner:
         order = sorted(prompts, key=lambda i: -len(prompts[i]))
         for start in range(0, len(order), self.batch_size):
             chunk = order[start:start + self.batch_size]
-            answers = self.decoder.generate([prompts[i] for i in chunk], self.grammar, self.shared_prefix)
+            hint = self.hint_ids(*items[chunk[0]]) if len(chunk) == 1 else None
+            answers = self.decoder.generate([prompts[i] for i in chunk], self.grammar, self.shared_prefix, hint)
             for i, answer in zip(chunk, answers):
                 results[i] = self._result(answer.text, answer.stopped, notes[i])
         return [r for r in results if r is not None]
+
+    def hint_ids(self, hypotheses: list[str] | str, semantic_map: Mapping[str, Any] | None) -> list[int] | None:
+        """The drafter's plan for a command as the model would write it (token ids), for a lone row that drafts;
+        None without a drafter, without drafts, or when the drafter finds no plan. Only a guess: the decoder
+        keeps the model's own choices (voiceplan.llm.decoding)."""
+        if self.drafter is None or self.decoder.draft_tokens <= 0:
+            return None
+        hyps = [hypotheses] if isinstance(hypotheses, str) else list(hypotheses)
+        guess = self.drafter.plan(hyps, dict(semantic_map) if semantic_map is not None else None)
+        if not guess.actions:
+            return None
+        return self.loaded.tokenizer(plan_text(guess.plan), add_special_tokens=False)["input_ids"]
 
     def _result(self, text: str, stopped: bool, note: str | None) -> PlanResult:
         try:
@@ -210,6 +226,7 @@ class LLMPlannerSpec:
     prefix_cache: bool = True
     fast_forward: bool = False
     draft_tokens: int = 0
+    draft_plan_tokens: int = 96   # of the drafter's plan, the most tokens checked in one pass
     grammar: Mapping[str, Any] | None = None
     fewshot: Mapping[str, Any] | None = None   # the adaptation's retrieval block (None: no retrieved examples)
     train_cfg: Mapping[str, Any] | None = None  # where retrieval's pool is: train.data without the dev slice
@@ -237,18 +254,23 @@ class LLMPlannerSpec:
                    prefix_cache=bool(decoding.get("prefix_cache", True)),
                    fast_forward=bool(decoding.get("fast_forward", False)),
                    draft_tokens=int(decoding.get("draft_tokens", 0)),
+                   draft_plan_tokens=int(decoding.get("draft_plan_tokens", 96)),
                    grammar=decoding.get("grammar"), fewshot=adapt.get("fewshot") or None,
                    train_cfg=plain(cfg.train) if "train" in cfg else None, limits=limits)
 
-    def build(self, arena: Arena | None, loaded: LoadedModel) -> LLMPlanner:
+    def build(self, arena: Arena | None, loaded: LoadedModel, drafter: Planner | None = None) -> LLMPlanner:
         """The planner for `arena` (None: ALFRED, each example brings its map) on an already loaded model.
-        The retriever (for a `fewshot` block) is built once per process and training file."""
+        The retriever (for a `fewshot` block) is built once per process and training file. `drafter`: the
+        planner whose plans seed a lone row's drafts (`decoding.draft_plan`, resolved by the caller: see
+        `llm_planner`)."""
         retriever = retriever_for(self.fewshot, self.train_cfg or {}) if self.fewshot else None
         return LLMPlanner(arena, loaded=loaded, gcd=self.gcd, prompt_cfg=self.prompt_cfg,
                           max_new_tokens=self.max_new_tokens, batch_size=self.batch_size,
                           prefix_cache=self.prefix_cache, fast_forward=self.fast_forward,
-                          draft_tokens=self.draft_tokens, grammar=self.grammar,
-                          retriever=retriever, shots=fewshot_k(self.fewshot), limits=self.limits)
+                          draft_tokens=self.draft_tokens, draft_plan_tokens=self.draft_plan_tokens,
+                          grammar=self.grammar,
+                          retriever=retriever, shots=fewshot_k(self.fewshot), limits=self.limits,
+                          drafter=drafter)
 
 
 def robot_decoding() -> dict[str, Any]:
@@ -261,12 +283,14 @@ def robot_decoding() -> dict[str, Any]:
 
 def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter: str | Path | None = None,
                 adaptation: str | None = None, cfg: Any = None, limits: Limits | None = None,
-                **overrides: Any) -> LLMPlanner:
+                drafter: Planner | None = None, **overrides: Any) -> LLMPlanner:
     """The registry's factory: an LLMPlanner as the pipeline builds it (LLMPlannerSpec), on the prepared
     default model (models/<model.name>), with the trained adapter when the adaptation uses LoRA
     (train.out_dir). `model` (a prepared checkpoint folder) and `adapter` override those; a missing or
     unloadable one raises ModelUnavailable (one line naming its stage). `limits`: the input bounds (default
-    conf/limits); `overrides`: decoding values."""
+    conf/limits); `overrides`: decoding values. `drafter`: the planner `decoding.draft_plan` names, built by
+    the caller (the CLI and the benchmark, through the registry), so the LLM's own code, and every stage that
+    plans with it, does not depend on the rule parser."""
     from omegaconf import OmegaConf
 
     cfg = cfg if cfg is not None else pipeline_config()
@@ -283,4 +307,4 @@ def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter
     use_threads(overrides.get("threads", OmegaConf.select(cfg, "decoding.threads")))
     dtype = overrides.get("dtype", OmegaConf.select(cfg, "decoding.dtype")) or "auto"
     loaded = load_or_explain(model_cfg, adapter, str(dtype))
-    return spec.build(arena, loaded)
+    return spec.build(arena, loaded, drafter)

@@ -2,8 +2,9 @@
 the same commands and adapter: the naive baseline (one command at a time, plain `model.generate`, fp32 and
 again in the planner's number format) against the batched planner (bf16 where the CPU has it, shared prefix
 cached) without GCD and with GCD at batch sizes 8/16/32/64, the same batch without the prefix cache, and the
-latency of every command on the robot's path (batch 1, GCD: plain, with fast-forward, and with the robot's
-decoding, conf/decoding/robot.yaml: fast-forward and prompt-lookup drafts). It also records
+latency of every command on the robot's path (batch 1, GCD: plain, with fast-forward, with fast-forward and
+prompt-lookup drafts, and with the robot's decoding, conf/decoding/robot.yaml: those and the rule parser's plan
+as a guess). It also records
 how many output lines change on a rerun with a fresh planner (must be 0: decoding is deterministic) and
 between batch sizes (different shapes round differently in bf16), and how often batched and naive agree.
 `grammar` compares the constrained-decoding backends.
@@ -95,15 +96,22 @@ def _batched(planner: Any, items: list[tuple[list[str], Any]]) -> tuple[list[dic
 
 
 def _latency(planner: Any, items: list[tuple[list[str], Any]]) -> tuple[list[dict], dict[str, Any]]:
-    """One command at a time through `planner.plan` (the robot's path), with the plans it made."""
-    times, records = [], []
+    """One command at a time through `planner.plan` (the robot's path), with the plans it made: the latency
+    quantiles, the model passes after the prompt's own (`passes` in all; per command: the median, and how
+    many commands needed none, their whole plan checked in the prompt's pass)."""
+    times, records, passes = [], [], []
+    timings = planner.decoder.timings
     for hyps, smap in items:
+        before = timings.decode_steps
         start = time.perf_counter()
         records.append(planner.plan(hyps, smap).to_record(0))
         times.append(time.perf_counter() - start)
+        passes.append(timings.decode_steps - before)
     times.sort()
     return records, {"commands": len(items), "p50_s": round(statistics.median(times), 3),
-                     "p90_s": round(times[min(len(times) - 1, int(round(0.9 * (len(times) - 1))))], 3)}
+                     "p90_s": round(times[min(len(times) - 1, int(round(0.9 * (len(times) - 1))))], 3),
+                     "passes": sum(passes), "passes_per_command_median": statistics.median(passes),
+                     "commands_without_a_pass": sum(n == 0 for n in passes)}
 
 
 def _agreement(a: list[dict], b: list[dict]) -> float:
@@ -125,6 +133,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.numerics import choose_dtype
     from voiceplan.planners.llm import LLMPlannerSpec, pipeline_config, robot_decoding, use_threads
+    from voiceplan.planners.registry import get_planner
 
     examples = _commands(data_dir, n, split)
     if not examples:
@@ -139,8 +148,8 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     items = [(e.hypotheses or [e.command], e.map) for e in examples]
     base = LLMPlannerSpec.from_cfg(cfg)   # the pipeline's planner; each path below changes only what it names
 
-    def planner(loaded: Any, **changes: Any) -> Any:
-        return dataclasses.replace(base, **{"fast_forward": False, **changes}).build(arena, loaded)
+    def planner(loaded: Any, drafter: Any = None, **changes: Any) -> Any:
+        return dataclasses.replace(base, **{"fast_forward": False, **changes}).build(arena, loaded, drafter)
     choice = choose_dtype(str(decoding["dtype"]))
     compute = str(choice.dtype).removeprefix("torch.")
     try:
@@ -192,15 +201,18 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     one_records, result["deployed_batch1_gcd_latency"] = _latency(
         planner(loaded, gcd=True, batch_size=1), items)
     ff_planner = planner(loaded, gcd=True, batch_size=1, fast_forward=True)
-    ff_records, latency = _latency(ff_planner, items)
-    result["deployed_batch1_gcd_fast_forward_latency"] = {**latency,
-                                                          "passes": ff_planner.decoder.timings.decode_steps}
-    robot = robot_decoding()   # conf/decoding/robot.yaml: fast-forward and prompt-lookup drafts
-    _say(f"batch 1, GCD, the robot's decoding ({robot}), every command")
-    robot_planner = planner(loaded, gcd=True, batch_size=1, **robot)
+    ff_records, result["deployed_batch1_gcd_fast_forward_latency"] = _latency(ff_planner, items)
+    robot = robot_decoding()   # conf/decoding/robot.yaml: fast-forward, prompt-lookup drafts, a guessed plan
+    plan_drafts = robot.pop("draft_plan", None)
+    _say(f"batch 1, GCD, fast-forward and prompt lookup ({robot}), every command")
+    lookup_planner = planner(loaded, gcd=True, batch_size=1, **robot)
+    lookup_records, latency = _latency(lookup_planner, items)
+    result["deployed_batch1_gcd_lookup_latency"] = {**latency, "decoding": robot}
+    _say(f"batch 1, GCD, the robot's decoding (also the {plan_drafts} planner's plan as a guess), every command")
+    robot_planner = planner(loaded, drafter=get_planner(plan_drafts, arena) if plan_drafts else None, gcd=True,
+                            batch_size=1, **robot)
     robot_records, latency = _latency(robot_planner, items)
-    result["deployed_batch1_gcd_robot_latency"] = {
-        **latency, "decoding": robot, "passes": robot_planner.decoder.timings.decode_steps}
+    result["deployed_batch1_gcd_robot_latency"] = {**latency, "decoding": {**robot, "draft_plan": plan_drafts}}
     best = max(sweep.values(), key=lambda r: r["plans_per_s"])
     result["speedup"] = round(naive_s / result["batched_gcd"]["total_s"], 2)
     result["speedup_best_batch_size"] = {"batch_size": best["batch_size"],
@@ -217,7 +229,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
         "rerun_changed_lines": _changed(gcd_records, again),
         "changed_vs_batch_16": {f"batch_{b}": _changed(by_size[16], recs)
                                 for b, recs in (("1", one_records), ("1_fast_forward", ff_records),
-                                                ("1_robot", robot_records),
+                                                ("1_lookup", lookup_records), ("1_robot", robot_records),
                                                 *((str(k), v) for k, v in by_size.items() if k != 16))}
         if 16 in by_size else {},
         "commands": len(items)}

@@ -32,7 +32,8 @@ TRAINING_ENTRY = "voiceplan.training.run"
 # settings that change only where or how fast a run goes, never the weights or the dev metric it stops on
 SPEED_ONLY_TRAIN = ("work_dir", "out_dir", "budget_minutes", "threads", "save_total_limit", "save_every",
                     "resume_root")
-SPEED_ONLY_DECODING = ("threads", "batch_size", "prefix_cache", "fast_forward", "draft_tokens")
+SPEED_ONLY_DECODING = ("threads", "batch_size", "prefix_cache", "fast_forward", "draft_tokens", "draft_plan",
+                       "draft_plan_tokens")
 UNREAD_PROMPT = ("max_hypothesis_chars",)   # replaced by limits.max_chars, which refuses instead of cutting
 
 
