@@ -87,3 +87,22 @@ def test_the_rule_parsers_plan_as_a_guess_changes_no_plan(tiny_cfg: dict[str, An
     assert sum(h is not None for h in hints) >= len(COMMANDS) // 2   # the rule parser planned most of them
     for command in COMMANDS:
         assert guessed.plan([command]).to_record(0) == lookup.plan([command]).to_record(0)
+
+
+def test_a_guess_that_fails_costs_only_the_guess(tiny_cfg: dict[str, Any]) -> None:
+    """A drafter that raises gives no hint; the command is planned as without one."""
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.planners.registry import get_planner
+
+    class Broken:
+        name = "broken"
+
+        def plan(self, hypotheses: list[str], semantic_map: Any = None) -> Any:
+            raise RuntimeError("the guessing planner broke")
+
+    arena = load_arena(ENV)
+    options = {"model": tiny_cfg["checkpoint"], "adaptation": "gcd", "dtype": "fp32", "fast_forward": True,
+               "draft_tokens": 6}
+    broken = get_planner("llm", arena, drafter=Broken(), **options)
+    assert broken.hint_ids([COMMANDS[1]], None) is None
+    assert broken.plan([COMMANDS[1]]).to_record(0) == get_planner("llm", arena, **options).plan([COMMANDS[1]]).to_record(0)

@@ -119,7 +119,10 @@ class LLMPlanner:
         if self.drafter is None or self.decoder.draft_tokens <= 0:
             return None
         hyps = [hypotheses] if isinstance(hypotheses, str) else list(hypotheses)
-        guess = self.drafter.plan(hyps, dict(semantic_map) if semantic_map is not None else None)
+        try:
+            guess = self.drafter.plan(hyps, dict(semantic_map) if semantic_map is not None else None)
+        except Exception:   # a guess that fails costs speed only, never the model's plan
+            return None
         if not guess.actions:
             return None
         return self.loaded.tokenizer(plan_text(guess.plan), add_special_tokens=False)["input_ids"]
