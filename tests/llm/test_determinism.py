@@ -73,9 +73,8 @@ def test_the_rule_parsers_plan_as_a_guess_changes_no_plan(tiny_cfg: dict[str, An
     """The robot's decoding checks the rule parser's plan as a guess (`draft_plan: rule`); the plans are the
     model's own: the same as with prompt lookup alone (fp32, where passes of any length round alike)."""
     from voiceplan.arenas.model import load_arena
-    from voiceplan.planners.cli import draft_planner
     from voiceplan.planners.llm import robot_decoding
-    from voiceplan.planners.registry import get_planner
+    from voiceplan.planners.registry import draft_planner, get_planner
 
     arena = load_arena(ENV)
     robot = robot_decoding()

@@ -114,6 +114,11 @@ def growing(cache: Any, room: int) -> Any:
     return cache
 
 
+def _grammar_cut(guess: list[int], constraint: Any) -> list[int]:
+    """A lone row's guessed tokens up to the first one its grammar would refuse (all of them without one)."""
+    return guess[:constraint.valid_prefix(0, guess)] if constraint is not None else guess
+
+
 def common_prefix(rows: Sequence[Sequence[int]]) -> int:
     """Length of the longest token prefix all rows share."""
     if not rows:
@@ -286,10 +291,8 @@ class Decoder:
     def _opening(self, hint: list[int], constraint: Any) -> list[int]:
         """What the prompt's own pass also checks: the hint's first tokens as far as the grammar takes them,
         else the tokens the grammar forces at the start."""
-        if constraint is None:
-            return hint[:self.hint_tokens]
-        guess = hint[:constraint.valid_prefix(0, hint[:self.hint_tokens])]
-        return guess or constraint.forced(0)[:self.hint_tokens]
+        guess = _grammar_cut(hint[:self.hint_tokens], constraint)
+        return guess or (constraint.forced(0)[:self.hint_tokens] if constraint is not None else [])
 
     def _decode_drafting(self, prompt: list[int], logits: torch.Tensor, cache: Any, mask: torch.Tensor,
                          last_pos: torch.Tensor, constraint: Any, t: Timings, draft: list[int],
@@ -380,10 +383,7 @@ class Decoder:
             ends = [i + n for i in range(len(hint) - n) if hint[i:i + n] == tail]
             if ends:
                 end = min(ends, key=lambda e: (abs(e - here), e))
-                guess = hint[end:end + self.hint_tokens]
-                if constraint is not None:
-                    guess = guess[:constraint.valid_prefix(0, guess)]
-                return guess
+                return _grammar_cut(hint[end:end + self.hint_tokens], constraint)
         return []
 
     def _draft(self, context: list[int], constraint: Any, limit: int) -> list[int]:
@@ -395,9 +395,7 @@ class Decoder:
             tail = context[-n:]
             for start in range(len(context) - n - 1, -1, -1):
                 if context[start:start + n] == tail:
-                    guess = context[start + n:start + n + limit]
-                    if constraint is not None:
-                        guess = guess[:constraint.valid_prefix(0, guess)]
+                    guess = _grammar_cut(context[start + n:start + n + limit], constraint)
                     if guess:
                         return guess
                     break

@@ -12,7 +12,7 @@ from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.io import STDIO, output_target, remove_stale_temps_of
 from voiceplan.limits import Limits, default_limits, positive_int, truncate
 from voiceplan.planners.base import PlanResult
-from voiceplan.planners.registry import PLANNERS, get_planner
+from voiceplan.planners.registry import PLANNERS, draft_planner, get_planner
 from voiceplan.planners.batch import read_lines, write_plans
 from voiceplan.planners.request import refusal
 
@@ -79,12 +79,6 @@ def make_planner(args: argparse.Namespace, arena: Any) -> Any:
         return get_planner("llm", arena, limits=limits, drafter=drafter, **llm_options, **decoding)
     except ModelUnavailable as exc:
         raise PlannerUnavailable(str(exc)) from None
-
-
-def draft_planner(name: str | None, arena: Any, limits: Any = None) -> Any:
-    """The planner whose plans seed the LLM's drafts on the robot's path (`decoding.draft_plan`: a planner's
-    name, or null for none); only a guess, which the LLM checks token by token (voiceplan.llm.decoding)."""
-    return get_planner(str(name), arena, limits=limits) if name else None
 
 
 class PlannerUnavailable(ValueError):

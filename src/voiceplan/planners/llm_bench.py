@@ -133,7 +133,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.numerics import choose_dtype
     from voiceplan.planners.llm import LLMPlannerSpec, pipeline_config, robot_decoding, use_threads
-    from voiceplan.planners.registry import get_planner
+    from voiceplan.planners.registry import draft_planner
 
     examples = _commands(data_dir, n, split)
     if not examples:
@@ -209,7 +209,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     lookup_records, latency = _latency(lookup_planner, items)
     result["deployed_batch1_gcd_lookup_latency"] = {**latency, "decoding": robot}
     _say(f"batch 1, GCD, the robot's decoding (also the {plan_drafts} planner's plan as a guess), every command")
-    robot_planner = planner(loaded, drafter=get_planner(plan_drafts, arena) if plan_drafts else None, gcd=True,
+    robot_planner = planner(loaded, drafter=draft_planner(plan_drafts, arena), gcd=True,
                             batch_size=1, **robot)
     robot_records, latency = _latency(robot_planner, items)
     result["deployed_batch1_gcd_robot_latency"] = {**latency, "decoding": {**robot, "draft_plan": plan_drafts}}

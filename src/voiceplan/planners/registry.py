@@ -24,3 +24,9 @@ def get_planner(name: str, arena: Arena, **options: Any) -> Planner:
         raise ValueError(f"unknown planner {name!r}; known: {', '.join(sorted(PLANNERS))}")
     module, factory = PLANNERS[name].split(":")
     return getattr(importlib.import_module(module), factory)(arena, **options)
+
+
+def draft_planner(name: str | None, arena: Arena, limits: Any = None) -> Planner | None:
+    """The planner whose plans seed the LLM's drafts on the robot's path (`decoding.draft_plan`: a planner's
+    name, or null for none); only a guess, which the LLM checks token by token (voiceplan.llm.decoding)."""
+    return get_planner(str(name), arena, limits=limits) if name else None
