@@ -349,35 +349,32 @@ stages:
   # metrics file records which point it is (planner, adaptation, split, `wer`: a level, `clean` or `spoken`).
   # The rule parser's points (no model deps): the WER sweep (`evaluate@<planner>-<adaptation>-<split>-<wer>`),
   # the clean splits, the operator splits and the spoken sample.
-  evaluate:
+  evaluate_rule_wer:
     matrix:
-      planner: [rule]
-      adaptation: [none]
       split: ${noise.eval_splits}
       wer: ${noise.wer_levels}
     cmd: >-
-      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      python stages/evaluate.py --from-params eval.planner=rule
       eval.split=${item.split} eval.wer=${item.wer}
     deps:
       - stages/evaluate.py
-      - src/voiceplan/alfred/__init__.py
-      - src/voiceplan/alfred/alfred.yaml
-      - src/voiceplan/alfred/facts.py
+      - conf/planner/rule.yaml
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
-      - src/voiceplan/datasets
+      - src/voiceplan/config.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
-      - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
       - src/voiceplan/planners/rule
       - src/voiceplan/plans
@@ -407,39 +404,36 @@ stages:
       - eval.family_task_types
       - limits
     outs:
-      - data/plans/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.jsonl
+      - data/plans/rule-none/${item.split}-wer_${item.wer}.jsonl
     metrics:
-      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-wer_${item.wer}.json:
+      - reports/metrics/eval/rule-none/${item.split}-wer_${item.wer}.json:
           cache: false
 
-  evaluate_clean:
+  evaluate_rule_clean:
     matrix:
-      planner: [rule]
-      adaptation: [none]
       split: ${eval.splits}
     cmd: >-
-      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      python stages/evaluate.py --from-params eval.planner=rule
       eval.split=${item.split} eval.wer=null
     deps:
       - stages/evaluate.py
-      - src/voiceplan/alfred/__init__.py
-      - src/voiceplan/alfred/alfred.yaml
-      - src/voiceplan/alfred/facts.py
+      - conf/planner/rule.yaml
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
-      - src/voiceplan/datasets
+      - src/voiceplan/config.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
-      - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
       - src/voiceplan/planners/rule
       - src/voiceplan/plans
@@ -470,39 +464,36 @@ stages:
       - eval.family_task_types
       - limits
     outs:
-      - data/plans/${item.planner}-${item.adaptation}/${item.split}-clean.jsonl
+      - data/plans/rule-none/${item.split}-clean.jsonl
     metrics:
-      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-clean.json:
+      - reports/metrics/eval/rule-none/${item.split}-clean.json:
           cache: false
 
-  evaluate_operator:
+  evaluate_rule_operator:
     matrix:
-      planner: [rule]
-      adaptation: [none]
       split: ${eval.operator_splits}
     cmd: >-
-      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      python stages/evaluate.py --from-params eval.planner=rule
       eval.split=${item.split} eval.wer=null
     deps:
       - stages/evaluate.py
-      - src/voiceplan/alfred/__init__.py
-      - src/voiceplan/alfred/alfred.yaml
-      - src/voiceplan/alfred/facts.py
+      - conf/planner/rule.yaml
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
-      - src/voiceplan/datasets
+      - src/voiceplan/config.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
-      - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
       - src/voiceplan/planners/rule
       - src/voiceplan/plans
@@ -532,39 +523,36 @@ stages:
       - eval.family_task_types
       - limits
     outs:
-      - data/plans/${item.planner}-${item.adaptation}/${item.split}-clean.jsonl
+      - data/plans/rule-none/${item.split}-clean.jsonl
     metrics:
-      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-clean.json:
+      - reports/metrics/eval/rule-none/${item.split}-clean.json:
           cache: false
 
-  evaluate_spoken_rule:
+  evaluate_rule_spoken:
     matrix:
-      planner: [rule]
-      adaptation: [none]
       split: ${noise.spoken.splits}
     cmd: >-
-      python stages/evaluate.py --from-params eval.planner=${item.planner} eval.adaptation=${item.adaptation}
+      python stages/evaluate.py --from-params eval.planner=rule
       eval.split=${item.split} eval.spoken=true eval.wer=null
     deps:
       - stages/evaluate.py
-      - src/voiceplan/alfred/__init__.py
-      - src/voiceplan/alfred/alfred.yaml
-      - src/voiceplan/alfred/facts.py
+      - conf/planner/rule.yaml
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
-      - src/voiceplan/datasets
+      - src/voiceplan/config.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
-      - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
       - src/voiceplan/planners/rule
       - src/voiceplan/plans
@@ -594,9 +582,9 @@ stages:
       - eval.family_task_types
       - limits
     outs:
-      - data/plans/${item.planner}-${item.adaptation}/${item.split}-spoken.jsonl
+      - data/plans/rule-none/${item.split}-spoken.jsonl
     metrics:
-      - reports/metrics/eval/${item.planner}-${item.adaptation}/${item.split}-spoken.json:
+      - reports/metrics/eval/rule-none/${item.split}-spoken.json:
           cache: false
 
   prepare_model:
@@ -631,21 +619,31 @@ stages:
       - stages/train.py
       - src/voiceplan/alfred/__init__.py
       - src/voiceplan/alfred/alfred.yaml
-      - src/voiceplan/alfred/facts.py      # ALFRED's object names, for the grammar
+      - src/voiceplan/alfred/facts.py
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets
       - src/voiceplan/evaluation/__init__.py
-      - src/voiceplan/evaluation/run.py    # ... and scores it in the simulator
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
-      - src/voiceplan/llm            # model, prompt, retrieval, grammar, decoding, number format
+      - src/voiceplan/llm/__init__.py
+      - src/voiceplan/llm/attention.py
+      - src/voiceplan/llm/decoding.py
+      - src/voiceplan/llm/fewshot.py
+      - src/voiceplan/llm/grammar.py
+      - src/voiceplan/llm/models.py
+      - src/voiceplan/llm/numerics.py
+      - src/voiceplan/llm/prompt.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/train.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py      # the dev evaluation plans with the planner every stage builds
+      - src/voiceplan/planners/llm/__init__.py
+      - src/voiceplan/planners/llm/planner.py
+      - src/voiceplan/planners/llm/spec.py
       - src/voiceplan/planners/request.py
       - src/voiceplan/plans/__init__.py
       - src/voiceplan/plans/parse.py
@@ -715,7 +713,7 @@ stages:
   # lora_gcd) over every WER level; the trained default (`adaptation`, LoRA + GCD) on the clean and the operator
   # splits; the spoken sample (espeak-ng -> Whisper, stage spoken) at the recogniser's measured WER (Fig. 4's
   # star). Separate matrices, so a new adapter reruns only its points and no rule point depends on the model.
-  evaluate_untrained:
+  evaluate_llm_untrained:
     matrix:
       adaptation: ${eval.untrained_adaptations}
       split: ${noise.eval_splits}
@@ -724,27 +722,29 @@ stages:
       eval.split=${item.split} eval.wer=0.0
     deps:
       - stages/evaluate.py
+      - conf/planner/llm.yaml
       - src/voiceplan/alfred/__init__.py
       - src/voiceplan/alfred/alfred.yaml
       - src/voiceplan/alfred/facts.py
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
-      - src/voiceplan/language
       - src/voiceplan/limits.py
       - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/llm
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/plans
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
@@ -788,7 +788,7 @@ stages:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_0.0.json:
           cache: false
 
-  evaluate_trained:
+  evaluate_llm_wer:
     matrix:
       adaptation: ${eval.trained_adaptations}
       split: ${noise.eval_splits}
@@ -798,27 +798,29 @@ stages:
       eval.split=${item.split} eval.wer=${item.wer}
     deps:
       - stages/evaluate.py
+      - conf/planner/llm.yaml
       - src/voiceplan/alfred/__init__.py
       - src/voiceplan/alfred/alfred.yaml
       - src/voiceplan/alfred/facts.py
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
-      - src/voiceplan/language
       - src/voiceplan/limits.py
       - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/llm
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/plans
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
@@ -862,8 +864,8 @@ stages:
           cache: false
 
   # Fig. 5's other rows of the trained adapter (eval.ablation_adaptations: without the grammar, without the
-  # retrieved examples), at WER 0 only: evaluate_trained sweeps every WER level for eval.trained_adaptations.
-  evaluate_trained_ablation:
+  # retrieved examples), at WER 0 only: evaluate_llm_wer sweeps every WER level for eval.trained_adaptations.
+  evaluate_llm_ablation:
     matrix:
       adaptation: ${eval.ablation_adaptations}
       split: ${noise.eval_splits}
@@ -872,27 +874,29 @@ stages:
       eval.split=${item.split} eval.wer=0.0
     deps:
       - stages/evaluate.py
+      - conf/planner/llm.yaml
       - src/voiceplan/alfred/__init__.py
       - src/voiceplan/alfred/alfred.yaml
       - src/voiceplan/alfred/facts.py
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
-      - src/voiceplan/language
       - src/voiceplan/limits.py
       - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/llm
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/plans
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
@@ -935,7 +939,7 @@ stages:
       - reports/metrics/eval/llm-${item.adaptation}/${item.split}-wer_0.0.json:
           cache: false
 
-  evaluate_trained_clean:
+  evaluate_llm_clean:
     matrix:
       split: ${eval.splits}
     cmd: >-
@@ -943,27 +947,29 @@ stages:
       eval.split=${item.split} eval.wer=null
     deps:
       - stages/evaluate.py
+      - conf/planner/llm.yaml
       - src/voiceplan/alfred/__init__.py
       - src/voiceplan/alfred/alfred.yaml
       - src/voiceplan/alfred/facts.py
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
-      - src/voiceplan/language
       - src/voiceplan/limits.py
       - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/llm
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/plans
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
@@ -1008,7 +1014,7 @@ stages:
       - reports/metrics/eval/llm-${adaptation.name}/${item.split}-clean.json:
           cache: false
 
-  evaluate_trained_operator:
+  evaluate_llm_operator:
     matrix:
       split: ${eval.operator_splits}
     cmd: >-
@@ -1016,27 +1022,29 @@ stages:
       eval.split=${item.split} eval.wer=null
     deps:
       - stages/evaluate.py
+      - conf/planner/llm.yaml
       - src/voiceplan/alfred/__init__.py
       - src/voiceplan/alfred/alfred.yaml
       - src/voiceplan/alfred/facts.py
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
-      - src/voiceplan/language
       - src/voiceplan/limits.py
       - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/llm
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/plans
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
@@ -1080,7 +1088,7 @@ stages:
       - reports/metrics/eval/llm-${adaptation.name}/${item.split}-clean.json:
           cache: false
 
-  evaluate_spoken:
+  evaluate_llm_spoken:
     matrix:
       adaptation: ${eval.spoken_adaptations}
       split: ${noise.spoken.splits}
@@ -1089,27 +1097,29 @@ stages:
       eval.split=${item.split} eval.spoken=true eval.wer=null
     deps:
       - stages/evaluate.py
+      - conf/planner/llm.yaml
       - src/voiceplan/alfred/__init__.py
       - src/voiceplan/alfred/alfred.yaml
       - src/voiceplan/alfred/facts.py
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets
       - src/voiceplan/evaluation
       - src/voiceplan/io.py
-      - src/voiceplan/language
       - src/voiceplan/limits.py
       - src/voiceplan/llm
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
-      - src/voiceplan/pipeline/llm_planning.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/llm.py
+      - src/voiceplan/planners/llm
+      - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py
-      - src/voiceplan/planners/rule
-      - src/voiceplan/plans
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/parse.py
+      - src/voiceplan/plans/schema.py
       - src/voiceplan/reporting/__init__.py
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py

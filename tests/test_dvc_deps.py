@@ -50,13 +50,25 @@ def script_imports(script: Path) -> set[str]:
     return found
 
 
-def dynamic_imports() -> dict[str, set[str]]:
-    """Modules loaded with importlib from registries grimp cannot read: importer -> what it loads."""
-    from voiceplan.cli import SUBCOMMAND_MODULES
-    from voiceplan.planners.registry import PLANNERS
+_PLANNER_ARG = re.compile(r"\beval\.planner=(\w+)")
 
+
+def stage_planner(stage: str) -> str | None:
+    """The planner an evaluation stage's command names (`eval.planner=rule`), None for other stages."""
+    found = _PLANNER_ARG.findall(STAGES[stage]["cmd"])
+    assert len(set(found)) <= 1, f"{stage}: its command names several planners: {found}"
+    return found[0] if found else None
+
+
+def dynamic_imports(planner: str | None = None) -> dict[str, set[str]]:
+    """Modules loaded with importlib from registries grimp cannot read: importer -> what it loads. With
+    `planner`, the planner registry loads only that family: what an evaluation point of it runs."""
+    from voiceplan.cli import SUBCOMMAND_MODULES
+    from voiceplan.planners.registry import planner_entry, planner_names
+
+    families = [planner] if planner else planner_names()
     return {
-        "voiceplan.planners.registry": {spec.split(":")[0] for spec in PLANNERS.values()},
+        "voiceplan.planners.registry": {planner_entry(name).module for name in families},
         "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in ("gpsr", "egpsr", "gpsr2024")},
         "voiceplan.cli": set(SUBCOMMAND_MODULES),
     }
@@ -74,7 +86,7 @@ def stage_code(graph: grimp.ImportGraph, stage: str) -> set[Path]:
     from voiceplan.runner.closure import closure_files
 
     script = ROOT / STAGES[stage]["cmd"].split()[1]
-    return closure_files(script_imports(script), dynamic_imports(), root=SRC)
+    return closure_files(script_imports(script), dynamic_imports(stage_planner(stage)), root=SRC)
 
 
 def covered(path: Path, deps: list[Path]) -> bool:
@@ -126,7 +138,9 @@ def test_the_closure_reader_agrees_with_grimp(graph: grimp.ImportGraph, stage: s
     from voiceplan.runner.closure import closure
 
     roots = script_imports(ROOT / STAGES[stage]["cmd"].split()[1])
-    assert closure(roots, dynamic_imports(), root=SRC) == grimp_closure(graph, roots)
+    dynamic = dynamic_imports(stage_planner(stage))
+    assert closure(roots, dynamic, root=SRC) == closure(roots, dynamic, root=SRC,
+                                                        direct=graph.find_modules_directly_imported_by)
 
 
 @pytest.mark.parametrize("stage", sorted(STAGES))
@@ -137,6 +151,27 @@ def test_directory_deps_hold_only_code_the_stage_runs(graph: grimp.ImportGraph, 
              for d in listed(stage) if SRC in d.parents and d.is_dir()}
     loose = {d: files for d, files in loose.items() if files}
     assert not loose, f"{stage}: directory deps hold files the stage never runs (list the files instead): {loose}"
+
+
+FAMILY_CODE = {"rule": ("voiceplan/planners/rule",),
+               "llm": ("voiceplan/planners/llm", "voiceplan/llm")}
+
+
+@pytest.mark.parametrize("stage", sorted(s for s in STAGES if stage_planner(s)))
+def test_each_evaluation_stage_depends_on_its_own_planner_only(graph: grimp.ImportGraph, stage: str) -> None:
+    """An LLM edit never makes the rule baseline stale, nor a rule edit the LLM's points (issue 34): no rule
+    stage lists LLM code and no LLM stage the rule parser, in dvc.yaml and in the code the stage runs."""
+    own = stage_planner(stage)
+    assert stage.startswith(f"evaluate_{own}_"), f"{stage}: an evaluation stage is named after its planner"
+    assert ROOT / "conf" / "planner" / f"{own}.yaml" in listed(stage), \
+        f"{stage}: dvc.yaml does not list its planner's entry conf/planner/{own}.yaml"
+    foreign = [d for family, dirs in FAMILY_CODE.items() if family != own for d in dirs]
+    foreign += [f"conf/planner/{family}.yaml" for family in FAMILY_CODE if family != own]
+    deps = [str(d.relative_to(ROOT)) for d in listed(stage)]
+    runs = [str(p.relative_to(SRC)) for p in stage_code(graph, stage)]
+    for where, paths in (("dvc.yaml lists", deps), ("the stage runs", runs)):
+        bad = [p for p in paths if any(f in p for f in foreign)]
+        assert not bad, f"{stage} ({own}): {where} another planner's code: {bad}"
 
 
 def test_closure_follows_parent_packages_and_function_imports(graph: grimp.ImportGraph) -> None:

@@ -10,7 +10,7 @@ defaults:
 profile:
   name: cpu_full
   sizes:
-    llm_eval:               # evaluate_trained_clean: larger samples of the splits the quality targets name
+    llm_eval:               # evaluate_llm_clean: larger samples of the splits the quality targets name
       gpsr2024_seen: 40
       gpsr2024_unseen: 40
       alfred_valid_seen: 40
@@ -18,5 +18,5 @@ profile:
 train:
   budget_minutes: 120
   eval_every: 50
-  clean_copies: true        # also each clean command as one hypothesis, as the clean evaluation points (evaluate_trained_clean) look
+  clean_copies: true        # also each clean command as one hypothesis, as the clean evaluation points (evaluate_llm_clean) look
   work_dir: checkpoints/${model.name}-lora-cpu_full   # never resumes (or clobbers) quick's run

@@ -16,7 +16,7 @@ profile:
     operator_gpsr2024_unseen: 324
     spoken_per_split: 200
     llm_point: null            # commands per LLM point of the evaluate_* matrices (null: all)
-    llm_operator: null         # commands per operator split for the LLM (evaluate_trained_operator; null: all)
+    llm_operator: null         # commands per operator split for the LLM (evaluate_llm_operator; null: all)
     llm_eval: null          # every example of every split
 train:                      # the paper: up to 50 epochs, early stopping every 50 steps (conf/train/default.yaml)
   max_epochs: 50

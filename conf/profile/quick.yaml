@@ -20,8 +20,8 @@ profile:
     operator_gpsr2024_unseen: 324
     spoken_per_split: 10
     llm_point: 8            # commands per LLM point of the evaluate_* matrices (null: all)
-    llm_operator: 24         # commands per operator split for the LLM (evaluate_trained_operator; null: all)
-    llm_eval:               # the LLM's clean points (evaluate_trained_clean): sample per split (null or absent: all), sized for the 60-minute make repro:
+    llm_operator: 24         # commands per operator split for the LLM (evaluate_llm_operator; null: all)
+    llm_eval:               # the LLM's clean points (evaluate_llm_clean): sample per split (null or absent: all), sized for the 60-minute make repro:
       gpsr_train: 5         # a dev evaluation of the early model took 8.6 s a command here (it rarely ends its
       egpsr_train: 5        # plan before decoding.max_new_tokens), so these are small samples: read each SR
       gpsr2024_seen: 15     # with its n

@@ -19,8 +19,8 @@ profile:
     operator_gpsr2024_unseen: 18
     spoken_per_split: 2
     llm_point: 2            # commands per LLM point of the evaluate_* matrices (null: all)
-    llm_operator: 3         # commands per operator split for the LLM (evaluate_trained_operator; null: all)
-    llm_eval:               # the LLM's clean points (evaluate_trained_clean): sample per split (null or absent: all)
+    llm_operator: 3         # commands per operator split for the LLM (evaluate_llm_operator; null: all)
+    llm_eval:               # the LLM's clean points (evaluate_llm_clean): sample per split (null or absent: all)
       gpsr_train: 2
       egpsr_train: 2
       gpsr2024_seen: 3

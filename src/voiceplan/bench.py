@@ -59,7 +59,7 @@ def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None,
                       adaptation: str | None = None) -> dict[str, Any]:
     """The planner benchmark on the pipeline's configuration; `adapter` replaces its trained adapter (e.g. a
     `cpu_full` run's), since plan lengths, and so the times, depend on how well the model has learnt."""
-    from voiceplan.planners.llm import pipeline_config
+    from voiceplan.config import pipeline_config
     from voiceplan.planners.llm_bench import bench_planner
 
     cfg = pipeline_config()
@@ -70,7 +70,7 @@ def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None,
     if adaptation is not None:   # e.g. lora_fewshot_gcd for an adapter trained on prompts with retrieved plans
         from omegaconf import OmegaConf
 
-        from voiceplan.planners.llm import conf_group
+        from voiceplan.config import conf_group
 
         cfg.adaptation = OmegaConf.create(conf_group("adaptation", adaptation))
     return bench_planner(data_dir, n=n, cfg=cfg)

@@ -10,7 +10,7 @@ from transformers.integrations.sdpa_attention import sdpa_attention_forward
 
 from voiceplan.llm.attention import NAME, decode_attention, decoding_attention
 from voiceplan.llm.decoding import Decoder
-from voiceplan.planners.llm import stop_ids
+from voiceplan.planners.llm.planner import stop_ids
 
 MODULE = SimpleNamespace(training=False, num_key_value_groups=3, is_causal=True)
 

@@ -7,7 +7,7 @@ import torch
 
 from voiceplan.llm.decoding import Decoder, common_prefix
 from voiceplan.llm.grammar import grammar_for
-from voiceplan.planners.llm import shared_prompt_prefix, stop_ids
+from voiceplan.planners.llm.planner import shared_prompt_prefix, stop_ids
 from voiceplan.llm.prompt import render_prompt
 
 COMMANDS = [["bring me a cola from the kitchen cabinet"], ["go to the office"],

@@ -73,11 +73,11 @@ def test_the_rule_parsers_plan_as_a_guess_changes_no_plan(tiny_cfg: dict[str, An
     """The robot's decoding checks the rule parser's plan as a guess (`draft_plan: rule`); the plans are the
     model's own: the same as with prompt lookup alone (fp32, where passes of any length round alike)."""
     from voiceplan.arenas.model import load_arena
-    from voiceplan.planners.llm import robot_decoding
+    from voiceplan.config import option_values
     from voiceplan.planners.registry import draft_planner, get_planner
 
     arena = load_arena(ENV)
-    robot = robot_decoding()
+    robot = option_values("decoding", "robot")
     name = robot.pop("draft_plan")
     options = {"model": tiny_cfg["checkpoint"], "adaptation": "gcd", "dtype": "fp32", **robot}
     lookup = get_planner("llm", arena, **options)

@@ -7,7 +7,7 @@ from jsonschema import Draft202012Validator
 from voiceplan.llm.fewshot import Retriever, Shot
 from voiceplan.llm.grammar import plan_schema
 from voiceplan.llm.prompt import messages, render_prompt
-from voiceplan.planners.llm import LLMPlanner
+from voiceplan.planners.llm.planner import LLMPlanner
 from voiceplan.plans.parse import parse_plan
 
 SETTINGS = {"ngram_range": [1, 2], "sublinear_tf": True}

@@ -8,7 +8,7 @@ import pytest
 from jsonschema import Draft202012Validator
 
 from voiceplan.llm.grammar import arena_names, grammar_for, plan_schema
-from voiceplan.planners.llm import LLMPlanner
+from voiceplan.planners.llm.planner import LLMPlanner
 from voiceplan.plans.parse import parse_plan
 from voiceplan.plans.schema import FIELD_RULES, actions
 from voiceplan.plans.steps import Vars, deliver_to_operator, fetch, find_person, tell_operator

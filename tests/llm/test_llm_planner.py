@@ -8,8 +8,8 @@ from jsonschema import Draft202012Validator
 
 from voiceplan.llm.grammar import plan_schema
 from voiceplan.planners.base import PlanResult
-from voiceplan.planners.registry import PLANNERS, get_planner
-from voiceplan.planners.llm import LLMPlanner
+from voiceplan.planners.registry import get_planner, planner_names
+from voiceplan.planners.llm.planner import LLMPlanner
 
 
 @pytest.fixture(scope="module")
@@ -66,7 +66,7 @@ def test_batch_gives_the_same_plans_as_one_at_a_time(constrained, arena_map):
 
 
 def test_registered_and_built_from_a_model_folder(tiny_cfg, arena):
-    assert "llm" in PLANNERS
+    assert "llm" in planner_names()
     planner = get_planner("llm", arena, model=tiny_cfg["checkpoint"], adaptation="gcd")
     assert planner.name == "llm" and planner.grammar is not None
 
@@ -117,7 +117,8 @@ def test_pipeline_default_missing_model_names_prepare_model(tiny_cfg, tmp_path, 
     from omegaconf import OmegaConf
 
     from voiceplan.llm.models import ModelUnavailable
-    from voiceplan.planners.llm import llm_planner, pipeline_config
+    from voiceplan.config import pipeline_config
+    from voiceplan.planners.llm.factory import llm_planner
 
     cfg = pipeline_config()
     cfg.model = OmegaConf.create({**tiny_cfg, "checkpoint": str(tmp_path / "models" / tiny_cfg["name"])})
@@ -132,9 +133,9 @@ def test_pipeline_default_missing_model_names_prepare_model(tiny_cfg, tmp_path, 
 def test_robot_decoding_overrides_known_settings_only():
     """conf/decoding/robot.yaml (the single-command path) names only settings the pipeline's decoding has, and
     only speed-only ones, so it cannot change what a trained adapter's record says about decoding."""
-    from voiceplan.planners.llm import conf_group, robot_decoding
+    from voiceplan.config import conf_group, option_values
     from voiceplan.training.fingerprint import SPEED_ONLY_DECODING
 
-    robot = robot_decoding()
+    robot = option_values("decoding", "robot")
     assert robot["fast_forward"] is True and robot["draft_tokens"] > 0 and robot["draft_plan"] == "rule"
     assert set(robot) <= set(conf_group("decoding", "default")) and set(robot) <= set(SPEED_ONLY_DECODING)

@@ -94,12 +94,11 @@ def test_the_rule_matrices_expand_over_their_params(root):
     params = yaml.safe_load((root / "params.yaml").read_text())
     listed = _listed(root)
     ev, noise = params["eval"], params["noise"]
-    assert _matrix(listed, "evaluate") == {f"evaluate@rule-none-{split}-{level}" for split in noise["eval_splits"]
-                                           for level in noise["wer_levels"]}
-    assert _matrix(listed, "evaluate_clean") == {f"evaluate_clean@rule-none-{s}" for s in ev["splits"]}
-    assert _matrix(listed, "evaluate_operator") == {f"evaluate_operator@rule-none-{s}" for s in ev["operator_splits"]}
-    assert _matrix(listed, "evaluate_spoken_rule") == {f"evaluate_spoken_rule@rule-none-{s}"
-                                                       for s in noise["spoken"]["splits"]}
+    assert _matrix(listed, "evaluate_rule_wer") == {f"evaluate_rule_wer@{split}-{level}"
+                                                    for split in noise["eval_splits"] for level in noise["wer_levels"]}
+    assert _matrix(listed, "evaluate_rule_clean") == {f"evaluate_rule_clean@{s}" for s in ev["splits"]}
+    assert _matrix(listed, "evaluate_rule_operator") == {f"evaluate_rule_operator@{s}" for s in ev["operator_splits"]}
+    assert _matrix(listed, "evaluate_rule_spoken") == {f"evaluate_rule_spoken@{s}" for s in noise["spoken"]["splits"]}
     assert not listed & {"evaluate_baseline", "plan_eval"}
     stages = yaml.safe_load((root / "dvc.yaml").read_text())["stages"]
     planning = {name for name, stage in stages.items() if "stages/evaluate.py" not in stage["cmd"]
@@ -111,14 +110,14 @@ def test_the_llm_matrices_expand_over_their_params(root):
     params = yaml.safe_load((root / "params.yaml").read_text())
     listed = _listed(root)
     ev, noise = params["eval"], params["noise"]
-    assert {f"evaluate_untrained@{a}-{s}" for a in ev["untrained_adaptations"] for s in noise["eval_splits"]} \
-        == {n for n in listed if n.startswith("evaluate_untrained@")}
-    assert {f"evaluate_trained@{a}-{s}-{w}" for a in ev["trained_adaptations"] for s in noise["eval_splits"]
-            for w in noise["wer_levels"]} == {n for n in listed if n.startswith("evaluate_trained@")}
-    assert {f"evaluate_spoken@{a}-{s}" for a in ev["spoken_adaptations"] for s in noise["spoken"]["splits"]} \
-        == {n for n in listed if n.startswith("evaluate_spoken@")}
-    assert _matrix(listed, "evaluate_trained_clean") == {f"evaluate_trained_clean@{s}" for s in ev["splits"]}
-    assert _matrix(listed, "evaluate_trained_operator") == {f"evaluate_trained_operator@{s}"
+    assert {f"evaluate_llm_untrained@{a}-{s}" for a in ev["untrained_adaptations"] for s in noise["eval_splits"]} \
+        == {n for n in listed if n.startswith("evaluate_llm_untrained@")}
+    assert {f"evaluate_llm_wer@{a}-{s}-{w}" for a in ev["trained_adaptations"] for s in noise["eval_splits"]
+            for w in noise["wer_levels"]} == {n for n in listed if n.startswith("evaluate_llm_wer@")}
+    assert {f"evaluate_llm_spoken@{a}-{s}" for a in ev["spoken_adaptations"] for s in noise["spoken"]["splits"]} \
+        == {n for n in listed if n.startswith("evaluate_llm_spoken@")}
+    assert _matrix(listed, "evaluate_llm_clean") == {f"evaluate_llm_clean@{s}" for s in ev["splits"]}
+    assert _matrix(listed, "evaluate_llm_operator") == {f"evaluate_llm_operator@{s}"
                                                             for s in ev["operator_splits"]}
 
 
@@ -177,7 +176,7 @@ def _operator_split(tiny_data: Path, tmp_path: Path) -> Path:
 
 
 def test_an_operator_point_is_a_clean_point_with_family_task_types(tiny_data, root, tmp_path):
-    """What evaluate_operator planned by itself: the split's file, task types named family/task, by source."""
+    """What evaluate_rule_operator planned by itself: the split's file, task types named family/task, by source."""
     from voiceplan.pipeline import evaluate
 
     data = _operator_split(tiny_data, tmp_path)
@@ -210,7 +209,8 @@ def test_an_llm_clean_point_scores_what_plan_eval_scored(tiny_data, root, tmp_pa
     from voiceplan.datasets.splits import dataset_path, load_examples, sample_examples
     from voiceplan.evaluation.run import evaluate_planner
     from voiceplan.pipeline import evaluate
-    from voiceplan.pipeline.llm_planning import arena_key, llm_planner, load_trained
+    from voiceplan.datasets.splits import split_arena
+    from voiceplan.planners.registry import get_planner
     from voiceplan.reporting.reported import summary
 
     cfg = _point_cfg(root, tiny_data, tmp_path, ["model=tiny_random", f"model.checkpoint={tiny_random_checkpoint}",
@@ -218,7 +218,7 @@ def test_an_llm_clean_point_scores_what_plan_eval_scored(tiny_data, root, tmp_pa
                                                  "eval.split=gpsr2024_seen", "eval.wer=null", "decoding.dtype=fp32"])
     result = evaluate.run(cfg)
     sample = sample_examples(load_examples(dataset_path(cfg, "gpsr2024_seen")), 3, int(cfg.seed), "gpsr2024_seen")
-    planner = llm_planner(cfg, arena_key(cfg, "gpsr2024_seen"), load_trained(cfg, cfg.adaptation))
+    planner = get_planner("llm", split_arena(cfg, "gpsr2024_seen"), cfg=cfg)
     _, direct = evaluate_planner(planner, sample, progress=False)
     assert result["n"] == 3 == int(cfg.eval.llm_sample.clean.gpsr2024_seen)
     assert summary(result) == summary(direct["overall"])

@@ -53,7 +53,7 @@ def test_smoke_repro_produces_every_split(smoke_repo):
 
 # Every evaluate* matrix runs the one evaluation script (pipeline/evaluate.run) on other inputs: its forced
 # rerun is one rule point and one LLM point, not all nine matrices (each point is a process of about 15 s).
-EVALUATION_RERUN = ("evaluate", "evaluate_trained")
+EVALUATION_RERUN = ("evaluate_rule_wer", "evaluate_llm_wer")
 
 
 def test_smoke_repro_is_deterministic(smoke_repo):
@@ -126,9 +126,9 @@ def test_smoke_repro_prepares_trains_and_evaluates_the_llm(smoke_repo):
     assert (repo / "reports/figures/train_curve.png").stat().st_size > 0
     assert (repo / params["train"]["work_dir"]).is_dir()          # resumable state, outside the DVC outs
     sizes = params["profile"]["sizes"]["llm_eval"]
-    name = f"llm-{params['adaptation']['name']}"    # the trained default's clean points (evaluate_trained_clean)
+    name = f"llm-{params['adaptation']['name']}"    # the trained default's clean points (evaluate_llm_clean)
     for split in params["eval"]["splits"]:
-        assert f"evaluate_trained_clean@{split}" in locked
+        assert f"evaluate_llm_clean@{split}" in locked
         metrics = json.loads((repo / params["eval"]["out_dir"] / name / f"{split}-clean.json").read_text())
         assert metrics["n"] == sizes[split] and metrics["wer"] == "clean" and metrics["split"] == split
         assert {"sr", "gc", "ec", "action_success", "empty", "invalid", "sr_or_empty", "by_task_type"} <= set(metrics)
@@ -143,11 +143,11 @@ def test_smoke_repro_runs_the_llm_matrices_and_the_operator_llm(smoke_repo):
     params = yaml.safe_load((repo / "params.yaml").read_text())
     locked = yaml.safe_load((repo / "dvc.lock").read_text())["stages"]
     evaluation = params["eval"]
-    expected = [("evaluate_untrained", a, s, 0.0) for a in evaluation["untrained_adaptations"]
+    expected = [("evaluate_llm_untrained", a, s, 0.0) for a in evaluation["untrained_adaptations"]
                 for s in params["noise"]["eval_splits"]]
-    expected += [("evaluate_trained", a, s, w) for a in evaluation["trained_adaptations"]
+    expected += [("evaluate_llm_wer", a, s, w) for a in evaluation["trained_adaptations"]
                  for s in params["noise"]["eval_splits"] for w in params["noise"]["wer_levels"]]
-    expected += [("evaluate_trained_ablation", a, s, 0.0) for a in evaluation["ablation_adaptations"]
+    expected += [("evaluate_llm_ablation", a, s, 0.0) for a in evaluation["ablation_adaptations"]
                  for s in params["noise"]["eval_splits"]]
     for stage, adaptation, split, wer in expected:
         assert f"{stage}@{adaptation}-{split}-{wer}" in locked or f"{stage}@{adaptation}-{split}" in locked
@@ -156,7 +156,7 @@ def test_smoke_repro_runs_the_llm_matrices_and_the_operator_llm(smoke_repo):
         assert point["planner"] == "llm" and point["adaptation"] == adaptation
         assert point["n"] == params["profile"]["sizes"]["llm_point"]
     for split in params["eval"]["operator_splits"]:
-        assert f"evaluate_trained_operator@{split}" in locked
+        assert f"evaluate_llm_operator@{split}" in locked
         point = repo / evaluation["out_dir"] / f"llm-{params['adaptation']['name']}" / f"{split}-clean.json"
         scored = json.loads(point.read_text())
         assert scored["n"] == params["profile"]["sizes"]["llm_operator"]

@@ -129,7 +129,7 @@ def test_report_figures_are_byte_stable_and_follow_the_metrics(root, tmp_path, l
         assert "| operator_gpsr2018 | 317 | 0.114 |" in operator and "| operator_gpsr2018 | 24 | 0.375 |" in operator
         assert "## rule, operator_gpsr2018 by task type" in operator and "| egpsr/count_objects | 7 |" in operator
     else:
-        assert ours["sr_robocup"].ours is None and "evaluate_trained_clean" in ours["sr_robocup"].missing
+        assert ours["sr_robocup"].ours is None and "evaluate_llm_clean" in ours["sr_robocup"].missing
         assert "The LLM rows are not yet produced" in text
         assert "operator splits" not in text          # no operator points: no section
         rows = json.loads((first / "plots" / "fig4_wer.json").read_text())

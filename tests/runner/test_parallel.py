@@ -48,7 +48,7 @@ def _pipeline(repo: Path) -> None:
 
 
 def test_base_name_of_a_matrix_item() -> None:
-    assert base_name("evaluate_trained@lora_gcd-gpsr2024_seen-0.0") == "evaluate_trained"
+    assert base_name("evaluate_llm_wer@lora_gcd-gpsr2024_seen-0.0") == "evaluate_llm_wer"
     assert base_name("dvc.yaml:train") == "train"
 
 

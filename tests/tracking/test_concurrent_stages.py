@@ -39,8 +39,8 @@ def test_two_parents_made_at_once_become_the_oldest(store: str, monkeypatch: pyt
     from voiceplan.tracking import sweep
 
     monkeypatch.delenv(sweep.SWEEP_ENV, raising=False)
-    first = sweep.dvc_sweep_parent("evaluate_trained")
-    assert sweep.dvc_sweep_parent("evaluate_trained") == first        # found, not made again
+    first = sweep.dvc_sweep_parent("evaluate_llm_wer")
+    assert sweep.dvc_sweep_parent("evaluate_llm_wer") == first        # found, not made again
 
     # the other stage's search found nothing either, so it made its own after ours: it must end on ours
     real_search = MlflowClient.search_runs
@@ -51,7 +51,7 @@ def test_two_parents_made_at_once_become_the_oldest(store: str, monkeypatch: pyt
         return [] if len(searches) == 1 else real_search(self, *args, **kwargs)
 
     monkeypatch.setattr(MlflowClient, "search_runs", first_search_finds_nothing)
-    assert sweep.dvc_sweep_parent("evaluate_trained") == first
+    assert sweep.dvc_sweep_parent("evaluate_llm_wer") == first
     monkeypatch.setattr(MlflowClient, "search_runs", real_search)
     client = MlflowClient()
     exp = client.get_experiment_by_name("voiceplan/evaluation")

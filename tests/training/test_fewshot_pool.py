@@ -53,8 +53,11 @@ def _cfg(root, adaptation: str, train_file):
 
 def test_pipeline_builds_a_retrieving_planner_for_fewshot_gcd(root, train_file, tiny, noisy_train):
     from voiceplan.llm.grammar import plan_schema
-    from voiceplan.pipeline.llm_planning import llm_planner
-    from voiceplan.runner.stage import StageError
+    from voiceplan.arenas.model import load_arena
+    from voiceplan.planners.llm.spec import LLMPlannerSpec
+
+    def llm_planner(cfg, key, loaded):   # as every evaluation point builds it, on an already loaded model
+        return LLMPlannerSpec.from_cfg(cfg).build(load_arena(cfg.arenas[key]), loaded)
 
     cfg = _cfg(root, "fewshot_gcd", train_file)
     planner = llm_planner(cfg, "seen", tiny)
@@ -68,13 +71,13 @@ def test_pipeline_builds_a_retrieving_planner_for_fewshot_gcd(root, train_file, 
         assert validator.is_valid({"actions": [a.to_dict() for a in result.actions]}) if result.actions \
             else result.reason
     assert llm_planner(_cfg(root, "gcd", train_file), "seen", tiny).retriever is None
-    with pytest.raises(StageError, match="inject_noise"):
+    with pytest.raises(FileNotFoundError, match="inject_noise"):
         llm_planner(_cfg(root, "fewshot", train_file.parent / "missing.jsonl"), "seen", tiny)
 
 
 def test_cli_factory_builds_the_retriever_too(root, train_file, tiny_model_cfg):
     from voiceplan.arenas.model import load_arena
-    from voiceplan.planners.llm import llm_planner
+    from voiceplan.planners.llm.factory import llm_planner
 
     cfg = _cfg(root, "lora_gcd", train_file)       # the CLI names its own
     planner = llm_planner(load_arena("gpsr2018"), model=tiny_model_cfg["checkpoint"], adaptation="fewshot", cfg=cfg)

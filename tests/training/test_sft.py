@@ -82,7 +82,7 @@ def test_budget_stops_training(tiny, records, tmp_path):
 def test_dev_evaluator_plans_with_the_llm_planner_and_scores(tiny, noisy_train, prompt_cfg):
     """The real dev evaluation: LLMPlanner (with GCD) on the model in training, scored in the simulator."""
     from voiceplan.arenas.model import load_arena
-    from voiceplan.planners.llm import LLMPlanner
+    from voiceplan.planners.llm.planner import LLMPlanner
     from voiceplan.training.callback import DevEvaluator
 
     dev = split_training_data(noisy_train, dev_per_split=2, seed=0).dev

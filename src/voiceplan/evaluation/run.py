@@ -6,7 +6,7 @@ from typing import Any
 from tqdm import tqdm
 
 from voiceplan.datasets.example import Example
-from voiceplan.planners.base import Planner, plan_many
+from voiceplan.planners.base import TOO_DEEP, Planner, PlanResult, plan_many
 
 CHUNK = 64  # examples handed to plan_batch at a time (a progress step; the planner batches within it)
 
@@ -26,6 +26,8 @@ def evaluate_planner(planner: Planner, examples: list[Example], desc: str = "",
             chunk = examples[start:start + CHUNK]
             results = plan_many(planner, [(e.hypotheses or [e.command], e.map) for e in chunk])
             for example, result in zip(chunk, results):
+                if result is None:   # a map nested too deeply for the planner: that example alone is invalid
+                    result = PlanResult(reason=TOO_DEEP, invalid=True)
                 records.append(result.to_record(example.id))
                 scores.append(score(result.plan, example, error=result.reason if result.invalid else None))
             bar.update(len(chunk))

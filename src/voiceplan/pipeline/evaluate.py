@@ -15,12 +15,14 @@ from typing import Any
 
 from omegaconf import DictConfig, OmegaConf
 
+from voiceplan.config import conf_group
 from voiceplan.datasets.example import Example
 from voiceplan.datasets.splits import load_examples, sample_examples, split_arena
 from voiceplan.evaluation.points import EvalPoint
 from voiceplan.evaluation.run import evaluate_planner
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.planners.base import Planner
+from voiceplan.planners.base import Planner, describe, model_name
+from voiceplan.planners.registry import PlannerEntry, get_planner, planner_entry
 from voiceplan.reporting.reported import REPORTED, summary
 from voiceplan.runner.stage import StageError
 from voiceplan.tracking.mlflow_run import EVALUATION, tracked_run
@@ -31,8 +33,6 @@ from voiceplan.tracking.sweep import dvc_sweep_parent
 def adaptation_config(cfg: DictConfig) -> DictConfig:
     """The adaptation named by `eval.adaptation`: the composed group when it matches, else its conf file
     (so a dvc.yaml matrix, which can only override values in params.yaml, can choose it by name)."""
-    from voiceplan.planners.llm import conf_group
-
     name = str(cfg.eval.adaptation)
     if "adaptation" in cfg and cfg.adaptation.name == name:
         return cfg.adaptation
@@ -43,29 +43,15 @@ def adaptation_config(cfg: DictConfig) -> DictConfig:
 
 
 def build_planner(cfg: DictConfig, split: str, adaptation: DictConfig) -> Planner:
-    """The rule parser has no adaptation; the LLM planner decodes with or without the grammar on the trained
-    model (`load_trained`), built as every LLM planner is (pipeline.llm_planning)."""
-    if cfg.eval.planner == "rule":
-        from voiceplan.planners.rule.planner import RulePlanner
-
-        return RulePlanner(split_arena(cfg, split))
-    if cfg.eval.planner != "llm":
-        raise StageError(f"eval.planner={cfg.eval.planner}: the evaluate stage plans with rule or llm")
-    from voiceplan.pipeline.llm_planning import arena_key, llm_planner, load_trained
-
+    """The point's planner, from the registry by `eval.planner`, for the split's arena; a planner with an
+    adaptation (the LLM) plans with the point's (on the trained model for a LoRA one)."""
     point_cfg = OmegaConf.merge(cfg, {"adaptation": adaptation})
-    return llm_planner(point_cfg, arena_key(cfg, split), load_trained(cfg, adaptation))
-
-
-def _numerics(cfg: DictConfig) -> dict[str, Any]:
-    """The number format an LLM point decoded in and why (CPU model, bf16 flags): points decoded in bf16 and
-    in fp32 can differ by a command, so every point says which it was."""
-    if cfg.eval.planner == "rule":
-        return {}
-    from voiceplan.llm.numerics import choose_dtype
-
-    choice = choose_dtype(str(cfg.decoding.dtype))
-    return {"compute_dtype": str(choice.dtype).removeprefix("torch."), "dtype_choice": choice.record(measured=False)}
+    try:
+        return get_planner(str(cfg.eval.planner), split_arena(cfg, split), cfg=point_cfg)
+    except ValueError as exc:   # an unknown planner, no training file for the retriever, bad settings
+        raise StageError(str(exc)) from None
+    except FileNotFoundError as exc:
+        raise StageError(str(exc)) from None
 
 
 def _family_task_types(examples: list[Example]) -> list[Example]:
@@ -83,8 +69,9 @@ def _point(cfg: DictConfig) -> EvalPoint:
         raise StageError(str(exc)) from None
 
 
-def _examples(cfg: DictConfig, point: EvalPoint) -> list[Example]:
-    """The point's dataset; an LLM plans a seeded sample of it (`EvalPoint.llm_sample`), the rule parser all."""
+def _examples(cfg: DictConfig, point: EvalPoint, entry: PlannerEntry) -> list[Example]:
+    """The point's dataset; a planner with an adaptation (the LLM) plans a seeded sample of it
+    (`EvalPoint.llm_sample`), the others all."""
     try:
         path = point.path(cfg)
     except ValueError as exc:  # an unknown split
@@ -93,7 +80,7 @@ def _examples(cfg: DictConfig, point: EvalPoint) -> list[Example]:
         raise StageError(f"no dataset {path} (stages generate_commands / convert_alfred / make_operator / "
                          "inject_noise / spoken make it)")
     examples = load_examples(path)
-    if cfg.eval.planner != "rule":
+    if entry.adapted:
         examples = sample_examples(examples, point.llm_sample(cfg), int(cfg.seed), point.split)
     if point.split in cfg.eval.family_task_types:
         examples = _family_task_types(examples)
@@ -102,19 +89,23 @@ def _examples(cfg: DictConfig, point: EvalPoint) -> list[Example]:
 
 def run(cfg: DictConfig) -> dict[str, Any]:
     planner_name = str(cfg.eval.planner)
-    adaptation = adaptation_config(cfg) if planner_name != "rule" else OmegaConf.create({"name": "none"})
+    try:
+        entry = planner_entry(planner_name)
+    except ValueError as exc:
+        raise StageError(str(exc)) from None
+    adaptation = adaptation_config(cfg) if entry.adapted else OmegaConf.create({"name": "none"})
     point = _point(cfg)
-    examples = _examples(cfg, point)
+    examples = _examples(cfg, point, entry)
     name = point.name(planner_name, str(adaptation.name))
-    values = ("none" if planner_name == "rule" else str(cfg.model.name), planner_name, str(adaptation.name),
-              point.level, point.split, len(examples))
-    identity = dict(zip(POINT_PARAMS, values))
     planner = build_planner(cfg, point.split, adaptation)
+    values = (model_name(planner), planner_name, str(adaptation.name), point.level,
+              point.split, len(examples))
+    identity = dict(zip(POINT_PARAMS, values))
     with tracked_run("evaluate", {**identity, **provenance()}, cfg, run_name=name, experiment=EVALUATION,
                      parent_run_id=dvc_sweep_parent("evaluate", cfg)) as run_log:
         records, metrics = evaluate_planner(planner, examples, desc=f"{planner_name} {name}")
         result = {**identity, **summary(metrics["overall"]), "by_task_type": metrics.get("by_task_type", {}),
-                  "by_source": metrics.get("by_source", {}), **_numerics(cfg)}
+                  "by_source": metrics.get("by_source", {}), **describe(planner)}
         metrics_file = Path(cfg.eval.out_dir) / f"{name}.json"
         plans_file = Path(cfg.eval.plans_dir) / f"{name}.jsonl"
         write_json(metrics_file, result)

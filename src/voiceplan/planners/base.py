@@ -53,7 +53,34 @@ def plan_each(planner: Planner, items: Sequence[tuple[list[str], Mapping[str, An
     return [planner.plan(list(hyps), smap) for hyps, smap in items]
 
 
-def plan_many(planner: Planner, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]) -> list[PlanResult]:
-    """`planner.plan_batch` where the planner has one, else one `plan` per item."""
+def plan_many(planner: Planner, items: Sequence[tuple[list[str], Mapping[str, Any] | None]]
+              ) -> list[PlanResult | None]:
+    """`planner.plan_batch` where the planner has one, else one `plan` per item: the one batch step of the
+    CLI's files and of every evaluation point. A request nested too deeply for the planner's recursion costs
+    only its own result: it is None (the caller says "JSON nested too deeply"), the others are planned."""
     batch = getattr(planner, "plan_batch", None)
-    return batch(items) if callable(batch) else plan_each(planner, items)
+    try:
+        return list(batch(items) if callable(batch) else plan_each(planner, items))
+    except RecursionError:
+        results: list[PlanResult | None] = []
+        for item in items:
+            try:
+                results.append(planner.plan(*item))
+            except RecursionError:
+                results.append(None)
+        return results
+
+
+TOO_DEEP = "JSON nested too deeply"   # the reason for a request plan_many could not plan
+
+
+def describe(planner: Planner) -> dict[str, Any]:
+    """What an evaluation point records about how its planner planned (the LLM: its number format and why),
+    from the planner's optional `describe()`; {} for a planner that says nothing."""
+    say = getattr(planner, "describe", None)
+    return dict(say()) if callable(say) else {}
+
+
+def model_name(planner: Planner) -> str:
+    """The model a planner plans with (`model_name`), "none" for one without a model (the rule parser)."""
+    return str(getattr(planner, "model_name", "none"))

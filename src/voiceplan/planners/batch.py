@@ -28,7 +28,7 @@ from tqdm import tqdm
 
 from voiceplan.io import dumps_strict, loads_strict, open_output, read_bytes
 from voiceplan.limits import Limits, default_limits, truncate
-from voiceplan.planners.base import Planner, PlanResult, plan_many
+from voiceplan.planners.base import TOO_DEEP, Planner, PlanResult, plan_many
 from voiceplan.planners.request import refusal
 
 BOM = b"\xef\xbb\xbf"  # the UTF-8 byte-order mark some editors write at the start of a file
@@ -83,7 +83,7 @@ def _parse(text: str) -> dict[str, Any]:
     try:
         record = loads_strict(text)
     except RecursionError:
-        raise BadLine("JSON nested too deeply") from None
+        raise BadLine(TOO_DEEP) from None
     except json.JSONDecodeError as exc:  # msg may itself end in "at" ("Unterminated string starting at")
         raise BadLine(f"not JSON (column {exc.colno}): {exc.msg}") from None
     except ValueError as exc:  # NaN, Infinity, 1e400, an integer of thousands of digits
@@ -100,7 +100,7 @@ def _check_writable(record: dict[str, Any]) -> None:
     except UnicodeEncodeError:
         raise BadLine("text with a lone surrogate (\\ud800-\\udfff), not valid Unicode") from None
     except RecursionError:
-        raise BadLine("JSON nested too deeply") from None
+        raise BadLine(TOO_DEEP) from None
 
 
 def _unreadable(number: int, reason: str, record: Any = None,
@@ -139,32 +139,6 @@ def _plan_output(result: PlanResult, record: dict[str, Any], number: int,
     return ("planned" if out["actions"] else "refused"), out
 
 
-def _plan_chunk(planner: Planner, items: list[tuple[list[str], Any]]) -> list[PlanResult | None]:
-    """The planner's batch method over `items`; a map nested too deeply for it costs only its own line."""
-    try:
-        return list(plan_many(planner, items))
-    except RecursionError:
-        results: list[PlanResult | None] = []
-        for item in items:
-            try:
-                results.append(planner.plan(*item))
-            except RecursionError:
-                results.append(None)
-        return results
-
-
-def plan_line(planner: Planner, raw: bytes | str, number: int, limits: Limits) -> tuple[str, dict[str, Any]]:
-    """(kind, output record) for one non-blank input line; kind is planned, refused or unreadable."""
-    kind, out, record, hyps = _read_line(raw, number, limits)
-    if out is not None:
-        return kind, out
-    assert record is not None
-    result = _plan_chunk(planner, [(hyps, record.get("map"))])[0]
-    if result is None:
-        return "unreadable", _unreadable(number, "JSON nested too deeply", record, limits)
-    return _plan_output(result, record, number, limits)
-
-
 def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool = True,
                  limits: Limits | None = None, summary: BatchSummary | None = None,
                  chunk: int = 64) -> Iterator[dict[str, Any]]:
@@ -178,12 +152,12 @@ def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool 
         for start in range(0, len(numbered), chunk):
             read = [(number, *_read_line(raw, number, limits)) for number, raw in numbered[start:start + chunk]]
             todo = [(hyps, record.get("map")) for _, _, out, record, hyps in read if out is None]
-            results = iter(_plan_chunk(planner, todo))
+            results = iter(plan_many(planner, todo))
             for number, kind, out, record, _ in read:
                 if out is None:
                     result = next(results)
                     if result is None:
-                        kind, out = "unreadable", _unreadable(number, "JSON nested too deeply", record, limits)
+                        kind, out = "unreadable", _unreadable(number, TOO_DEEP, record, limits)
                     else:
                         kind, out = _plan_output(result, record, number, limits)
                 summary.lines += 1
@@ -219,5 +193,5 @@ def plan_file(planner: Planner, input_path: str | os.PathLike[str], output_path:
     return write_plans(planner, read_lines(input_path), output_path, progress, limits)
 
 
-__all__ = ["BOM", "BadLine", "BatchSummary", "hypotheses_of", "plan_file", "plan_line", "plan_records", "read_lines",
+__all__ = ["BOM", "BadLine", "BatchSummary", "hypotheses_of", "plan_file", "plan_records", "read_lines",
            "write_plans"]

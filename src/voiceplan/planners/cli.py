@@ -8,11 +8,12 @@ import sys
 from typing import Any
 
 from voiceplan.arenas.model import load_arena
+from voiceplan.config import conf_options
 from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.io import STDIO, output_target, remove_stale_temps_of
 from voiceplan.limits import Limits, default_limits, positive_int, truncate
 from voiceplan.planners.base import PlanResult
-from voiceplan.planners.registry import PLANNERS, draft_planner, get_planner
+from voiceplan.planners.registry import draft_planner, get_planner, planner_names
 from voiceplan.planners.batch import read_lines, write_plans
 from voiceplan.planners.request import refusal
 
@@ -33,7 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", nargs="?", help="the command text (omit with --input or --audio)")
     p.add_argument("--env", required=True, help="arena: a name under conf/env/ (e.g. robocup2024) or a YAML path")
-    p.add_argument("--planner", default="rule", choices=sorted(PLANNERS), help="which planner (default: rule)")
+    p.add_argument("--planner", default="rule", choices=planner_names(), help="which planner (default: rule)")
     p.add_argument("--input", help="JSONL: {id, command} or {id, hypotheses} per line (optional 'map')")
     p.add_argument("--output", help="JSONL to write: {id, actions, reason?} per line")
     p.add_argument("--audio", help="a WAV file: transcribed to four hypotheses first")
@@ -49,17 +50,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     llm = p.add_argument_group("--planner llm (defaults: the pipeline's prepared model and trained adapter)")
     llm.add_argument("--model", help="a prepared model folder (default: models/<model.name>, stage prepare_model)")
     llm.add_argument("--adapter", help="a LoRA adapter folder (default: the trained one when the adaptation uses LoRA)")
-    llm.add_argument("--adaptation", choices=adaptations(),
+    llm.add_argument("--adaptation", choices=conf_options("adaptation"),
                      help="LoRA, grammar-constrained decoding and/or retrieved examples (conf/adaptation; "
                           "default: the pipeline's, lora_gcd)")
     p.set_defaults(func=run)
-
-
-def adaptations() -> list[str]:
-    """The adaptations conf/adaptation defines (none, gcd, lora, lora_gcd, fewshot, fewshot_gcd)."""
-    from voiceplan.paths import conf_dir
-
-    return sorted(p.stem for p in (conf_dir() / "adaptation").glob("*.yaml"))
 
 
 def make_planner(args: argparse.Namespace, arena: Any) -> Any:
@@ -71,9 +65,9 @@ def make_planner(args: argparse.Namespace, arena: Any) -> Any:
             raise ValueError(f"--{next(iter(llm_options))} only applies to --planner llm")
         return get_planner(args.planner, arena, limits=limits)
     from voiceplan.llm.models import ModelUnavailable
-    from voiceplan.planners.llm import robot_decoding
+    from voiceplan.config import option_values
 
-    decoding = robot_decoding() if args.input is None else {}   # one command: the robot's path
+    decoding = option_values("decoding", "robot") if args.input is None else {}   # one command: the robot's path
     drafter = draft_planner(decoding.pop("draft_plan", None), arena, limits)
     try:
         return get_planner("llm", arena, limits=limits, drafter=drafter, **llm_options, **decoding)

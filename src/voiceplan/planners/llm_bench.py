@@ -132,7 +132,9 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     from voiceplan.llm.models import ModelUnavailable, load_model
     from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.numerics import choose_dtype
-    from voiceplan.planners.llm import LLMPlannerSpec, pipeline_config, robot_decoding, use_threads
+    from voiceplan.config import option_values, pipeline_config
+    from voiceplan.planners.llm.factory import use_threads
+    from voiceplan.planners.llm.spec import LLMPlannerSpec
     from voiceplan.planners.registry import draft_planner
 
     examples = _commands(data_dir, n, split)
@@ -202,7 +204,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
         planner(loaded, gcd=True, batch_size=1), items)
     ff_planner = planner(loaded, gcd=True, batch_size=1, fast_forward=True)
     ff_records, result["deployed_batch1_gcd_fast_forward_latency"] = _latency(ff_planner, items)
-    robot = robot_decoding()   # conf/decoding/robot.yaml: fast-forward, prompt-lookup drafts, a guessed plan
+    robot = option_values("decoding", "robot")   # conf/decoding/robot.yaml: fast-forward, prompt-lookup drafts, a guessed plan
     plan_drafts = robot.pop("draft_plan", None)
     _say(f"batch 1, GCD, fast-forward and prompt lookup ({robot}), every command")
     lookup_planner = planner(loaded, gcd=True, batch_size=1, **robot)
@@ -256,7 +258,7 @@ def bench_grammar(backends: tuple[str, ...] = ("llguidance", "outlines_core"), s
     from voiceplan.llm.grammar import Grammar, outlines_processor, plan_schema
     from voiceplan.llm.models import ModelUnavailable, load_model
 
-    from voiceplan.planners.llm import pipeline_config
+    from voiceplan.config import pipeline_config
 
     cfg = cfg if cfg is not None else pipeline_config()
     try:

@@ -55,8 +55,8 @@ def _split_values(spec: dict[str, Any], measured: Measured) -> tuple[list[float]
     for split in spec["splits"]:
         if source in ("llm", "rule"):
             found = [measured.clean(source, split)]
-            need = (f"reports/metrics/eval/llm-{measured.trained}/{split}-clean.json (stage evaluate_trained_clean)"
-                    if source == "llm" else f"reports/metrics/eval/rule-none/{split}-clean.json (stage evaluate_clean)")
+            need = (f"reports/metrics/eval/llm-{measured.trained}/{split}-clean.json (stage evaluate_llm_clean)"
+                    if source == "llm" else f"reports/metrics/eval/rule-none/{split}-clean.json (stage evaluate_rule_clean)")
         elif spec.get("reduce") == "min":
             levels = measured.levels(spec["planner"], spec["adaptation"], split)
             found = [measured.point(spec["planner"], spec["adaptation"], split, w) for w in levels] or [None]

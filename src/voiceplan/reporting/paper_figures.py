@@ -19,7 +19,7 @@ from voiceplan.reporting.measured import Measured
 METRIC_LABELS = {"sr": "SR", "gc": "GC", "ec": "EC", "empty": "empty plans", "sr_or_empty": "SR or empty",
                  "invalid": "invalid (unparseable)"}
 PLANNER_LABELS = {"llm": "LLM planner", "rule": "rule-based baseline"}
-NOT_YET = "LLM results not yet produced (stages evaluate_untrained / evaluate_trained*)"
+NOT_YET = "LLM results not yet produced (stages evaluate_llm_untrained / evaluate_llm_*)"
 MARKERS = ("o", "s", "^", "D", "v")
 CI_NOTE = "Error bars: 95 % Wilson intervals."
 

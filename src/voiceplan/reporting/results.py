@@ -94,7 +94,7 @@ def write_results(path: str | Path, comparisons: Sequence[Comparison], measured:
     ]
     if not measured.has_llm:
         parts.append("- **The LLM rows are not yet produced**: `reports/metrics/eval/llm-*` (stages "
-                     "`evaluate_untrained`, `evaluate_trained*`) do not exist yet; the figures show the rule-based "
+                     "`evaluate_llm_untrained`, `evaluate_llm_*`) do not exist yet; the figures show the rule-based "
                      "baseline only.")
     parts += ["\n## The paper's stated results\n",
               "Each rate carries its 95 % Wilson interval (a drop: Newcombe's interval of a difference); a claim is "

@@ -16,7 +16,7 @@ The three phases:
 
 A stage's result does not depend on its thread count (decoding.threads is a speed-only setting: the
 planning determinism test plans with 1 and 2 threads). The group is, by default, every stage that plans
-with the LLM (its command sets `eval.planner=llm`: the evaluate_untrained / evaluate_trained* / evaluate_spoken
+with the LLM (its command sets `eval.planner=llm`: the evaluate_llm_untrained / evaluate_llm_* / evaluate_llm_spoken
 matrices), or the dvc.yaml names given with `--group`. Usage: `python -m voiceplan.runner.parallel --jobs 2`
 (what `make repro` runs), `--dry` to list what would run side by side.
 """
@@ -47,7 +47,7 @@ class ReproPlan:
 
 
 def base_name(address: str) -> str:
-    """A stage's dvc.yaml name: `evaluate_trained` for the matrix item `evaluate_trained@lora-gpsr2024_seen-0.0`."""
+    """A stage's dvc.yaml name: `evaluate_llm_wer` for the matrix item `evaluate_llm_wer@lora-gpsr2024_seen-0.0`."""
     return address.split(":")[-1].split("@")[0]
 
 

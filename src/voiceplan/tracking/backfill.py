@@ -15,7 +15,7 @@ from pathlib import Path
 from typing import Any
 
 from voiceplan.paths import project_root
-from voiceplan.tracking.mlflow_run import (EVALUATION_STAGES, POINT_PARAMS, RunLog, _log_collected, _log_params,
+from voiceplan.tracking.mlflow_run import (is_evaluation_stage, POINT_PARAMS, RunLog, _log_collected, _log_params,
                                            experiment_name, git_revision, provenance, use_experiment)
 
 
@@ -55,19 +55,19 @@ def backfill(root: Path | None = None, uri: str | None = None) -> list[str]:
         if not present:
             continue
         stage = dvc_stage.split("@")[0]
-        experiment = "evaluation" if stage in EVALUATION_STAGES else stage
+        experiment = "evaluation" if is_evaluation_stage(stage) else stage
         exp_id = use_experiment(experiment_name(experiment), uri)
         if already_logged(MlflowClient(), exp_id, dvc_stage, revision):
             continue
         log, params = RunLog(), {}
         for path in present:
             data = json.loads(path.read_text(encoding="utf-8"))
-            if stage in EVALUATION_STAGES:
+            if is_evaluation_stage(stage):
                 params.update({k: data[k] for k in POINT_PARAMS if k in data})
                 data = {k: v for k, v in data.items() if k not in POINT_PARAMS}
             log.metrics_from(data, "" if len(present) == 1 else f"{path.stem}.")
             log.artifact(path)
-        parent = dvc_sweep_parent("evaluate") if stage in EVALUATION_STAGES else None   # one sweep, as live runs
+        parent = dvc_sweep_parent("evaluate") if is_evaluation_stage(stage) else None   # one sweep, as live runs
         tags = {**provenance(), "stage": stage, "dvc_stage": dvc_stage, "backfilled": "true"}
         with mlflow.start_run(run_name=dvc_stage, tags=tags, parent_run_id=parent, nested=parent is not None):
             _log_params({**params, **provenance()} if params else {})

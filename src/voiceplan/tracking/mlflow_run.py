@@ -32,9 +32,16 @@ EVALUATION = "evaluation"
 # What identifies an evaluation point (its params; also fields of its metrics file).
 POINT_PARAMS = ("model", "planner", "adaptation", "wer", "split", "sample_size")
 # The stages whose runs are evaluation points (the rest keep one experiment per stage): dvc.yaml's matrices of
-# stages/evaluate.py, one point per item.
-EVALUATION_STAGES = ("evaluate", "evaluate_clean", "evaluate_operator", "evaluate_spoken_rule", "evaluate_untrained",
-                     "evaluate_trained", "evaluate_trained_clean", "evaluate_trained_operator", "evaluate_spoken")
+# stages/evaluate.py, one point per item, named `evaluate_<planner>_<points>` (a new planner's too); the runs
+# themselves are labelled with the script's name, `evaluate`.
+EVALUATION_STAGE = "evaluate"
+
+
+def is_evaluation_stage(stage: str) -> bool:
+    """Whether a dvc.yaml stage (or matrix item, `evaluate_llm_wer@...`) runs evaluation points."""
+    name = stage.split("@")[0]
+    return name == EVALUATION_STAGE or name.startswith(f"{EVALUATION_STAGE}_")
+
 # Set while a Hydra multirun is open: the run id of the sweep's parent run.
 SWEEP_ENV = "VOICEPLAN_SWEEP_RUN_ID"
 

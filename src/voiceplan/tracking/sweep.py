@@ -14,12 +14,12 @@ from typing import Any
 
 from hydra.experimental.callback import Callback
 
-from voiceplan.tracking.mlflow_run import (EVALUATION, EVALUATION_STAGES, SWEEP_ENV, experiment_name,
+from voiceplan.tracking.mlflow_run import (EVALUATION, is_evaluation_stage, SWEEP_ENV, experiment_name,
                                            run_tags, use_experiment)
 
 
 def stage_experiment(stage: str) -> str:
-    return EVALUATION if stage in EVALUATION_STAGES else stage
+    return EVALUATION if is_evaluation_stage(stage) else stage
 
 
 def dvc_sweep_parent(stage: str, cfg: Mapping[str, Any] | None = None) -> str:

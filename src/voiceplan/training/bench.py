@@ -212,7 +212,7 @@ def bench_training(cfg: Any = None, n_examples: int = 64, steps: int = 5, warmup
     from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.models import ModelUnavailable, check_available, pick_dtype
     from voiceplan.llm.numerics import choose_dtype
-    from voiceplan.planners.llm import pipeline_config
+    from voiceplan.config import pipeline_config
     from voiceplan.training.data import load_training_data, retrieved_shots, to_records
     from voiceplan.training.sft import TrainSpec, drop_long
 

@@ -37,7 +37,7 @@ class TrainJob:
     resume_root: Path | None
     seed: int
     settings: dict[str, Any]             # what the stamp hashes (training.fingerprint.training_settings)
-    planner: Any                         # voiceplan.planners.llm.LLMPlannerSpec of the dev evaluation
+    planner: Any                         # voiceplan.planners.llm.spec.LLMPlannerSpec of the dev evaluation
     arenas: dict[str, Any]               # arena key -> its config (the dev commands' worlds)
     dev_arena: dict[str, str]            # split -> arena key (voiceplan.datasets.splits.arena_key)
 
@@ -46,7 +46,7 @@ class TrainJob:
         from omegaconf import OmegaConf
 
         from voiceplan.datasets.splits import arena_key
-        from voiceplan.planners.llm import LLMPlannerSpec
+        from voiceplan.planners.llm.spec import LLMPlannerSpec
         from voiceplan.training.checkpoints import file_digest
         from voiceplan.training.fingerprint import training_settings
 

@@ -1,4 +1,5 @@
-"""RulePlanner: the `rule` entry of voiceplan.planners (hypotheses + semantic map -> PlanResult)."""
+"""RulePlanner: the planner of the `rule` family (hypotheses + semantic map -> PlanResult), and its registry
+factory `rule_planner`."""
 from __future__ import annotations
 
 from collections import OrderedDict
@@ -113,3 +114,11 @@ def _describe(frame: Frame) -> str:
 
 
 __all__ = ["RulePlanner"]
+
+
+def rule_planner(arena: Arena | None, *, cfg: Any = None, limits: Limits | None = None,
+                 **options: Any) -> RulePlanner:
+    """The registry's factory. The rule parser reads no pipeline setting (`cfg` is accepted, as every
+    factory's is, and unused): its words come from the arena and the map, its bounds from `limits` (default
+    conf/limits)."""
+    return RulePlanner(arena, limits=limits, **options)

@@ -1,4 +1,5 @@
-"""LLMPlanner: the `llm` entry of voiceplan.planners (hypotheses + semantic map -> the model's JSON plan).
+"""LLMPlanner: the planner of the `llm` family (hypotheses + semantic map -> the model's JSON plan); built from
+the configuration by voiceplan.planners.llm.spec, its model loaded by voiceplan.planners.llm.factory.
 
 The prompt is the paper's (voiceplan.llm.prompt), with a `retriever` also the `shots` training commands most
 like the first hypothesis and their plans (the few-shot adaptations, voiceplan.llm.fewshot); with `gcd` the
@@ -12,17 +13,13 @@ Commands are planned in batches sorted by prompt length, the shared prompt start
 """
 from __future__ import annotations
 
-import dataclasses
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 from voiceplan.arenas.model import Arena
 from voiceplan.limits import Limits, default_limits
 from voiceplan.llm.decoding import Decoder, common_prefix
-from voiceplan.llm.fewshot import Retriever, Shot, fewshot_k, retriever_for
-from voiceplan.llm.loading import load_or_explain
+from voiceplan.llm.fewshot import Retriever, Shot
 from voiceplan.llm.models import LoadedModel
 from voiceplan.llm.prompt import bound_hypotheses, end_of_turn, plan_text, render_prompt
 from voiceplan.planners.base import Planner, PlanResult
@@ -41,7 +38,7 @@ class LLMPlanner:
                  max_new_tokens: int = 192, batch_size: int = 16, prefix_cache: bool = True,
                  fast_forward: bool = False, draft_tokens: int = 0, grammar: Mapping[str, Any] | None = None,
                  retriever: Retriever | None = None, shots: int = 0, limits: Limits | None = None,
-                 drafter: Planner | None = None, draft_plan_tokens: int = 96) -> None:
+                 drafter: Planner | None = None, draft_plan_tokens: int = 96, dtype: str = "auto") -> None:
         self.arena = arena
         self.drafter = drafter   # a cheap planner whose plan is checked as a guess (batch 1 with drafts only)
         self.limits = limits or default_limits()
@@ -68,6 +65,20 @@ class LLMPlanner:
 
             self.grammar = grammar_for(arena, loaded.model, tok, grammar)
         self.shared_prefix = shared_prompt_prefix(tok, self.prompt_cfg)
+        self.dtype = dtype   # the number format asked for (decoding.dtype); loaded.dtype is what it became
+
+    @property
+    def model_name(self) -> str:
+        return self.loaded.name
+
+    def describe(self) -> dict[str, Any]:
+        """What an evaluation point records about how it planned: the number format and why (CPU model, bf16
+        flags, without the timing, so a rerun writes the same bytes); points decoded in bf16 and in fp32 can
+        differ by a command, so every point says which it was."""
+        from voiceplan.llm.numerics import choose_dtype
+
+        choice = choose_dtype(self.dtype)
+        return {"compute_dtype": str(choice.dtype).removeprefix("torch."), "dtype_choice": choice.record(measured=False)}
 
     def examples_for(self, hypotheses: list[str]) -> list[Shot]:
         """The in-context examples for a command: the shots nearest its first hypothesis (as the model sees it:
@@ -171,143 +182,3 @@ def shared_prompt_prefix(tokenizer: Any, prompt_cfg: Mapping[str, Any]) -> list[
     ids_a = tokenizer(a, add_special_tokens=False)["input_ids"]
     ids_b = tokenizer(b, add_special_tokens=False)["input_ids"]
     return ids_a[:common_prefix([ids_a, ids_b])]
-
-
-# --- the `llm` factory: a planner from the pipeline's configuration -------------------------------------
-
-def use_threads(threads: int | None) -> None:
-    """torch's thread count for planning (None: leave torch's default)."""
-    if threads:
-        import torch
-
-        torch.set_num_threads(int(threads))
-
-
-def pipeline_config() -> Any:
-    """The pipeline's configuration: params.yaml beside conf/ (what DVC ran), else conf/ composed."""
-    from omegaconf import OmegaConf
-
-    from voiceplan.paths import conf_dir
-
-    params = conf_dir().parent / "params.yaml"
-    if params.is_file():
-        return OmegaConf.load(params)
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(conf_dir()), version_base=None):
-        return compose("config")
-
-
-def conf_group(group: str, name: str) -> dict[str, Any]:
-    """One option of a conf/ group by name (`conf_group("adaptation", "lora_gcd")`), as plain data; the one
-    loader of a group option by name, for the CLI and for dvc.yaml matrix points that name one."""
-    import yaml
-
-    from voiceplan.paths import conf_dir
-
-    path = conf_dir() / group / f"{name}.yaml"
-    if not path.is_file():
-        known = sorted(p.stem for p in (conf_dir() / group).glob("*.yaml"))
-        raise ValueError(f"unknown {group} {name!r}; known: {', '.join(known)}")
-    return yaml.safe_load(path.read_text(encoding="utf-8"))
-
-
-@dataclass(frozen=True)
-class LLMPlannerSpec:
-    """Everything an LLMPlanner is made of besides its arena and loaded model, read from the configuration in
-    one place: the registry (`voiceplan plan --planner llm`), every LLM stage (training's dev evaluation,
-    every `evaluate*` point) and the benchmark all build their planners from it, so they
-    cannot drift apart (a mismatch of this kind was the bug fixed in aa38a49). Vary it with
-    `dataclasses.replace` (the benchmark's naive and batch-size variants)."""
-
-    gcd: bool
-    prompt_cfg: Mapping[str, Any]
-    max_new_tokens: int = 192
-    batch_size: int = 16
-    prefix_cache: bool = True
-    fast_forward: bool = False
-    draft_tokens: int = 0
-    draft_plan_tokens: int = 96   # of the drafter's plan, the most tokens checked in one pass
-    grammar: Mapping[str, Any] | None = None
-    fewshot: Mapping[str, Any] | None = None   # the adaptation's retrieval block (None: no retrieved examples)
-    train_cfg: Mapping[str, Any] | None = None  # where retrieval's pool is: train.data without the dev slice
-    limits: Limits | None = None
-
-    @classmethod
-    def from_cfg(cls, cfg: Any, adaptation: Mapping[str, Any] | None = None,
-                 **decoding_overrides: Any) -> "LLMPlannerSpec":
-        """The spec of the pipeline config `cfg` (params.yaml or composed conf/) for `adaptation` (default:
-        cfg.adaptation); `decoding_overrides` replace `decoding.*` values (batch_size, fast_forward, ...)."""
-        from omegaconf import OmegaConf
-
-        def plain(node: Any) -> Any:
-            return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else node
-
-        adapt = plain(adaptation if adaptation is not None else cfg.adaptation)
-        decoding = {**(plain(cfg.decoding) if "decoding" in cfg else {}), **decoding_overrides}
-        limits = None
-        if "limits" in cfg and cfg.limits is not None:
-            known = {f.name for f in dataclasses.fields(Limits)}
-            limits = Limits(**{k: int(v) for k, v in plain(cfg.limits).items() if k in known})
-        return cls(gcd=bool(adapt.get("gcd")), prompt_cfg=plain(cfg.prompt),
-                   max_new_tokens=int(decoding.get("max_new_tokens", 192)),
-                   batch_size=int(decoding.get("batch_size", 16)),
-                   prefix_cache=bool(decoding.get("prefix_cache", True)),
-                   fast_forward=bool(decoding.get("fast_forward", False)),
-                   draft_tokens=int(decoding.get("draft_tokens", 0)),
-                   draft_plan_tokens=int(decoding.get("draft_plan_tokens", 96)),
-                   grammar=decoding.get("grammar"), fewshot=adapt.get("fewshot") or None,
-                   train_cfg=plain(cfg.train) if "train" in cfg else None, limits=limits)
-
-    def build(self, arena: Arena | None, loaded: LoadedModel, drafter: Planner | None = None) -> LLMPlanner:
-        """The planner for `arena` (None: ALFRED, each example brings its map) on an already loaded model.
-        The retriever (for a `fewshot` block) is built once per process and training file. `drafter`: the
-        planner whose plans seed a lone row's drafts (`decoding.draft_plan`, resolved by the caller: see
-        `llm_planner`)."""
-        retriever = retriever_for(self.fewshot, self.train_cfg or {}) if self.fewshot else None
-        return LLMPlanner(arena, loaded=loaded, gcd=self.gcd, prompt_cfg=self.prompt_cfg,
-                          max_new_tokens=self.max_new_tokens, batch_size=self.batch_size,
-                          prefix_cache=self.prefix_cache, fast_forward=self.fast_forward,
-                          draft_tokens=self.draft_tokens, draft_plan_tokens=self.draft_plan_tokens,
-                          grammar=self.grammar,
-                          retriever=retriever, shots=fewshot_k(self.fewshot), limits=self.limits,
-                          drafter=drafter)
-
-
-def robot_decoding() -> dict[str, Any]:
-    """conf/decoding/robot.yaml's own values (over the pipeline's decoding): how one command at a time is
-    decoded on the robot's path, for the CLI's single command and the benchmark's batch-1 latency."""
-    values = conf_group("decoding", "robot")
-    values.pop("defaults", None)
-    return values
-
-
-def llm_planner(arena: Arena | None, *, model: str | Path | None = None, adapter: str | Path | None = None,
-                adaptation: str | None = None, cfg: Any = None, limits: Limits | None = None,
-                drafter: Planner | None = None, **overrides: Any) -> LLMPlanner:
-    """The registry's factory: an LLMPlanner as the pipeline builds it (LLMPlannerSpec), on the prepared
-    default model (models/<model.name>), with the trained adapter when the adaptation uses LoRA
-    (train.out_dir). `model` (a prepared checkpoint folder) and `adapter` override those; a missing or
-    unloadable one raises ModelUnavailable (one line naming its stage). `limits`: the input bounds (default
-    conf/limits); `overrides`: decoding values. `drafter`: the planner `decoding.draft_plan` names, built by
-    the caller (the CLI and the benchmark, through the registry), so the LLM's own code, and every stage that
-    plans with it, does not depend on the rule parser."""
-    from omegaconf import OmegaConf
-
-    cfg = cfg if cfg is not None else pipeline_config()
-    adapt = conf_group("adaptation", adaptation) if adaptation else OmegaConf.to_container(cfg.adaptation,
-                                                                                           resolve=True)
-    model_cfg = OmegaConf.to_container(cfg.model, resolve=True)
-    if model is not None:
-        model_cfg = {"name": Path(model).name, "source": str(model), "load_in_4bit": False}
-    if adapter is None and adapt.get("lora"):
-        adapter = OmegaConf.select(cfg, "train.out_dir") or f"models/{model_cfg['name']}-lora"
-    spec = LLMPlannerSpec.from_cfg(cfg, adapt, **overrides)
-    if limits is not None:
-        spec = dataclasses.replace(spec, limits=limits)
-    use_threads(overrides.get("threads", OmegaConf.select(cfg, "decoding.threads")))
-    dtype = overrides.get("dtype", OmegaConf.select(cfg, "decoding.dtype")) or "auto"
-    loaded = load_or_explain(model_cfg, adapter, str(dtype))
-    return spec.build(arena, loaded, drafter)
