@@ -160,3 +160,77 @@ def test_smoke_repro_runs_the_llm_matrices_and_the_operator_llm(smoke_repo):
         point = repo / evaluation["out_dir"] / f"llm-{params['adaptation']['name']}" / f"{split}-clean.json"
         scored = json.loads(point.read_text())
         assert scored["n"] == params["profile"]["sizes"]["llm_operator"]
+
+
+TOY_PLANNER = '''"""A toy planner for the test of the recipe in docs/architecture.md: it says hello to every command."""
+from typing import Any
+
+from voiceplan.planners.base import PlanResult, plan_each
+from voiceplan.plans.schema import Action
+
+
+class HelloPlanner:
+    name = "toy"
+
+    def plan(self, hypotheses, semantic_map=None):
+        return PlanResult(actions=[Action(action="say", text="hello")])
+
+    def plan_batch(self, items):
+        return plan_each(self, items)
+
+
+def toy_planner(arena: Any, *, cfg: Any = None, limits: Any = None) -> HelloPlanner:
+    return HelloPlanner()
+'''
+
+TOY_STAGE = """
+  evaluate_toy_wer:
+    matrix:
+      split: ${noise.eval_splits}
+    cmd: >-
+      python stages/evaluate.py --from-params eval.planner=toy eval.split=${item.split} eval.wer=0.0
+    deps:
+      - stages/evaluate.py
+      - conf/planner/toy.yaml
+      - data/noisy/${item.split}/wer_0.0.jsonl
+    params:
+      - eval.out_dir
+      - eval.plans_dir
+      - eval.family_task_types
+      - limits
+    outs:
+      - data/plans/toy-none/${item.split}-wer_0.0.jsonl
+    metrics:
+      - reports/metrics/eval/toy-none/${item.split}-wer_0.0.json:
+          cache: false
+"""
+
+
+def test_a_new_planner_is_a_module_a_conf_entry_and_a_matrix(smoke_repo):
+    """The recipe of docs/architecture.md ("A new planner"), followed in the smoke copy: a module with a
+    factory, conf/planner/toy.yaml, a dvc.yaml matrix running stages/evaluate.py with eval.planner=toy, and
+    `tools/dvc_deps.py --write` for its code deps. No other planner's point goes stale, and the new points
+    are planned, scored and identified like every other (last in this module: it edits the copy)."""
+    import json
+
+    repo, env = smoke_repo
+    (repo / "src/voiceplan/planners/toy.py").write_text(TOY_PLANNER, encoding="utf-8")
+    (repo / "conf/planner/toy.yaml").write_text("factory: voiceplan.planners.toy:toy_planner\n", encoding="utf-8")
+    dvc_yaml = repo / "dvc.yaml"
+    text = dvc_yaml.read_text(encoding="utf-8")
+    dvc_yaml.write_text(text.replace("\n  report:\n", TOY_STAGE + "\n  report:\n", 1), encoding="utf-8")
+    _run([sys.executable, "tools/dvc_deps.py", "--write"], repo, env)
+    deps = yaml.safe_load(dvc_yaml.read_text(encoding="utf-8"))["stages"]["evaluate_toy_wer"]["deps"]
+    assert "src/voiceplan/planners/toy.py" in deps and not any("planners/rule" in d or "planners/llm" in d
+                                                                 for d in deps)
+    stale = json.loads(_run(["dvc", "status", "--json"], repo, env))
+    assert stale and all(name.startswith("evaluate_toy_wer@") for name in stale), sorted(stale)
+    _run(["dvc", "repro", "evaluate_toy_wer"], repo, env)
+    params = yaml.safe_load((repo / "params.yaml").read_text())
+    for split in params["noise"]["eval_splits"]:
+        point = json.loads((repo / params["eval"]["out_dir"] / "toy-none" / f"{split}-wer_0.0.json").read_text())
+        examples = (repo / f"data/noisy/{split}/wer_0.0.jsonl").read_text().splitlines()
+        assert (point["planner"], point["model"], point["wer"], point["n"]) == ("toy", "none", 0.0, len(examples))
+        assert point["sr"] < 1.0   # saying hello achieves no goal
+    after = json.loads(_run(["dvc", "status", "--json"], repo, env))
+    assert set(after) <= {"report"}, sorted(after)   # the report reads every point; nothing else changed
