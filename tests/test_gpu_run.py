@@ -167,3 +167,30 @@ def test_past_the_deadline_phases_are_skipped_and_said_so(tiny_data, tmp_path):
     assert [p.get("skipped") for p in summary["phases"]] == ["deadline"]   # prepare_model not begun: stop there
     assert all(p["missing"] for p in summary["points"]) and summary["train"] is None
     assert "| gpsr2024_seen | clean | not scored |" in (out / "summary.md").read_text()
+
+
+def test_the_summary_reads_points_by_identity_with_every_reported_metric(tmp_path):
+    """summarize reads this run's points and the committed ones through reporting.measured (the identity each
+    file records, an earlier run's file left out) and copies every reported metric, sr_or_empty included."""
+    from omegaconf import OmegaConf
+
+    from voiceplan.gpu_run import summarize
+    from voiceplan.reporting.reported import REPORTED
+
+    folder = tmp_path / "out" / "metrics" / "eval" / "any-name"
+    folder.mkdir(parents=True)
+    metrics = dict.fromkeys(REPORTED[1:], 0.5)
+    ours = {"planner": "llm", "adaptation": "lora_gcd", "split": "gpsr2024_seen", "n": 2, **metrics}
+    (folder / "a.json").write_text(json.dumps({**ours, "wer": "clean", "compute_dtype": "float32"}))
+    (folder / "b.json").write_text(json.dumps({**ours, "wer": 0.3}))
+    os.utime(folder / "b.json", (0, 0))   # an earlier run's
+    cfg = OmegaConf.create({
+        "eval": {"adaptation": "lora_gcd"}, "prompt": {"name": "paper"},
+        "gpu": {"points": [{"split": "gpsr2024_seen", "wer": None}, {"split": "gpsr2024_seen", "wer": 0.3}]},
+        "train": dict.fromkeys(("learning_rate", "lr_scheduler", "warmup_steps", "batch_size", "grad_accum",
+                                "lora_r", "lora_alpha", "optim", "max_steps", "budget_minutes"), 1)})
+    summary = summarize({"started": time.time() - 60}, cfg, tmp_path / "out", [])
+    clean, noisy = summary["points"]
+    assert (clean["split"], clean["wer"], clean["compute_dtype"]) == ("gpsr2024_seen", "clean", "float32")
+    assert all(clean[k] == ours[k] for k in REPORTED) and "sr_or_empty" in clean
+    assert noisy["wer"] == "0.3" and noisy["missing"] is True

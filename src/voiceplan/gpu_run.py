@@ -39,9 +39,10 @@ from typing import Any
 
 from voiceplan.io import read_json, write_json, write_text
 from voiceplan.paths import conf_dir
+from voiceplan.reporting.measured import Measured
+from voiceplan.reporting.reported import REPORTED
 
 PROFILE = "gpu"
-METRICS = ("n", "sr", "gc", "ec", "action_success", "empty", "invalid")
 
 # run in a child process: the parent never holds a CUDA context while the stages use the GPU
 PROBE = """import json, torch
@@ -162,34 +163,21 @@ def _fresh(path: Path, since: float) -> bool:
     return path.is_file() and path.stat().st_mtime >= since
 
 
-def points_of(folder: Path, adaptation: str, since: float = 0.0) -> dict[tuple[str, str], dict[str, Any]]:
-    """The LLM points under a metrics folder written since `since` (a time.time()), by the identity their
-    files record (split, level), never by file name."""
-    found = {}
-    for path in sorted(folder.glob("*/*.json")):
-        if not _fresh(path, since):
-            continue
-        rec = read_json(path)
-        if rec.get("planner") == "llm" and rec.get("adaptation") == adaptation:
-            found[(str(rec["split"]), str(rec["wer"]))] = rec
-    return found
-
-
 def _level(wer: Any) -> str:
     return "clean" if wer is None else str(float(wer))
 
 
 def summarize(ctx: dict[str, Any], cfg: Any, out: Path, phases: list[dict[str, Any]]) -> dict[str, Any]:
     adaptation = str(cfg.eval.adaptation)
-    ours = points_of(out / "metrics" / "eval", adaptation, since=ctx["started"])   # not an earlier run's
-    committed = points_of(root() / "reports" / "metrics" / "eval", adaptation)
+    ours = Measured.load(out / "metrics", since=ctx["started"])   # not an earlier run's
+    committed = Measured.load(root() / "reports" / "metrics")
     points = []
     for point in cfg.gpu.points:
-        key = (str(point.split), _level(point.wer))
-        rec, ref = ours.get(key), committed.get(key)
-        points.append({"split": key[0], "wer": key[1],
-                       **({k: rec.get(k) for k in (*METRICS, "compute_dtype")} if rec else {"missing": True}),
-                       "committed": {k: ref.get(k) for k in ("model", *METRICS)} if ref else None})
+        rec = ours.point("llm", adaptation, str(point.split), point.wer)
+        ref = committed.point("llm", adaptation, str(point.split), point.wer)
+        points.append({"split": str(point.split), "wer": _level(point.wer),
+                       **({k: rec.get(k) for k in (*REPORTED, "compute_dtype")} if rec else {"missing": True}),
+                       "committed": {k: ref.get(k) for k in ("model", *REPORTED)} if ref else None})
     train_file = out / "adapter" / "training.json"   # the stage's record with its timings (train.out_dir)
     t = cfg.train
     return {**ctx, "adaptation": adaptation, "prompt": str(cfg.prompt.name),

@@ -4,10 +4,8 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
+from voiceplan.metric_table import SPELLED
 from voiceplan.reporting.figures import save_png
-
-LABELS = {"sr": "success rate (SR)", "ec": "execution rate (EC)", "empty": "empty plans",
-          "sr_or_empty": "SR or empty"}
 
 
 def wer_curves(rows: Sequence[Mapping[str, float | str]], path: str | Path, title: str,
@@ -24,7 +22,7 @@ def wer_curves(rows: Sequence[Mapping[str, float | str]], path: str | Path, titl
         mine = sorted((r for r in rows if r["split"] == split), key=lambda r: float(r["wer"]))
         wers = [float(r["wer"]) for r in mine]
         for metric in metrics:
-            ax.plot(wers, [float(r[metric]) for r in mine], marker="o", label=LABELS.get(metric, metric))
+            ax.plot(wers, [float(r[metric]) for r in mine], marker="o", label=SPELLED.get(metric, metric))
         ax.set_title(split)
         ax.set_xlabel("word error rate")
         ax.set_ylim(-0.02, 1.02)

@@ -45,7 +45,10 @@ class Measured:
 
     @classmethod
     def load(cls, metrics_dir: str | Path, eval_dir: str | Path | None = None,
-             trained: str | None = None) -> "Measured":
+             trained: str | None = None, since: float = 0.0) -> "Measured":
+        """The points under `eval_dir` (default `<metrics_dir>/eval`) and the recogniser's WER. `since` (a
+        `time.time()`) leaves out point files written before it: a run reading back its own points (the GPU
+        run, `voiceplan.gpu_run`) never takes an earlier run's for them."""
         metrics_dir = Path(metrics_dir)
         eval_dir = Path(eval_dir) if eval_dir else metrics_dir / "eval"
         found = cls(trained=trained)
@@ -54,6 +57,8 @@ class Measured:
             found.asr = asr
             found.files.append(str(metrics_dir / "asr.json"))
         for path in sorted(eval_dir.glob("*/*.json")):
+            if path.stat().st_mtime < since:
+                continue
             record = _read(path)
             found.points[point_key(record, path)] = record
             found.files.append(str(path))

@@ -12,12 +12,11 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from voiceplan.metric_table import LABELS
 from voiceplan.reporting.figures import save_png
 from voiceplan.reporting.intervals import wilson
 from voiceplan.reporting.measured import Measured
 
-METRIC_LABELS = {"sr": "SR", "gc": "GC", "ec": "EC", "empty": "empty plans", "sr_or_empty": "SR or empty",
-                 "invalid": "invalid (unparseable)"}
 PLANNER_LABELS = {"llm": "LLM planner", "rule": "rule-based baseline"}
 NOT_YET = "LLM results not yet produced (stages evaluate_untrained / evaluate_trained*)"
 MARKERS = ("o", "s", "^", "D", "v")
@@ -76,7 +75,7 @@ def generalization(measured: Measured, groups: Sequence[Sequence[str]], path: st
         ax.set_xticks(range(len(splits)))
         sizes = {s: "/".join(str(r["n"]) for r in rows if r["split"] == s) for s in splits}
         ax.set_xticklabels([f"{s}\n(n={sizes[s]})" for s in splits], fontsize=7.5, rotation=15)
-        ax.set_title(METRIC_LABELS[metric])
+        ax.set_title(LABELS[metric])
         ax.set_ylim(0, 1.1)
         ax.grid(axis="y", alpha=0.3)
     axes[0].set_ylabel("rate")
@@ -109,7 +108,7 @@ def wer_sweep(measured: Measured, splits: Sequence[str], path: str | Path, adapt
                     ax.errorbar([r["wer"] + shift for r in mine], [r[metric] for r in mine], yerr=yerr(mine, metric),
                                 color=colors[metric], linestyle="-" if planner == "llm" else "--",
                                 marker=MARKERS[k % len(MARKERS)], markersize=4, capsize=2, elinewidth=0.7,
-                                linewidth=1.2, label=f"{METRIC_LABELS[metric]} ({planner})")
+                                linewidth=1.2, label=f"{LABELS[metric]} ({planner})")
         asr = measured.asr.get(split)
         for planner, adapt in series:
             spoken = measured.spoken(planner, adapt, split)
@@ -150,7 +149,7 @@ def ablation(measured: Measured, adaptations: Sequence[str], splits: Sequence[st
     width = 0.8 / len(metrics)
     for i, metric in enumerate(metrics):
         xs = [j + (i - (len(metrics) - 1) / 2) * width for j in range(len(rows))]
-        bars = ax.bar(xs, [r[metric] for r in rows], width, label=METRIC_LABELS[metric])
+        bars = ax.bar(xs, [r[metric] for r in rows], width, label=LABELS[metric])
         ax.errorbar(xs, [r[metric] for r in rows], yerr=yerr(rows, metric), fmt="none", ecolor="0.25",
                     elinewidth=0.8, capsize=2)
         ax.bar_label(bars, fmt="%.2f", fontsize=7, padding=1)

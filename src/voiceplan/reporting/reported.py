@@ -1,15 +1,18 @@
 """The metrics an evaluation point reports, named once, and how a point says which copy of its split it scored.
 
 The point stage writes these names into every metrics file, MLflow logs them, and every table, figure and
-results.md reads them; before, three modules typed the list in three orders. `invalid` stays in the files and
-in Fig. 5; the markdown tables leave it out (`TABLE_COLUMNS`).
+results.md reads them, in this order: the point's size, then each metric of `voiceplan.metric_table` at its
+`reported_at` place. `invalid` stays in the files and in Fig. 5; the markdown tables leave it out
+(`TABLE_COLUMNS`).
 """
 from __future__ import annotations
 
 from collections.abc import Mapping
 from typing import Any
 
-REPORTED: tuple[str, ...] = ("n", "sr", "gc", "ec", "empty", "sr_or_empty", "action_success", "invalid")
+from voiceplan.metric_table import METRICS
+
+REPORTED: tuple[str, ...] = ("n", *(m.name for m in sorted(METRICS, key=lambda m: m.reported_at)))
 TABLE_COLUMNS: tuple[str, ...] = tuple(m for m in REPORTED if m != "invalid")
 
 # A point file's `wer` field: the simulated WER level (a number), or which other copy of the split it read.

@@ -8,10 +8,7 @@ from typing import Any
 from rich.console import Console
 from rich.table import Table
 
-COLUMNS: tuple[tuple[str, str], ...] = (
-    ("action_success", "action succ."), ("ec", "EC"), ("sr", "SR"), ("gc", "GC"), ("empty", "empty"),
-    ("invalid", "invalid"), ("sr_or_empty", "SR or empty"),
-)
+from voiceplan.metric_table import METRICS
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:
@@ -35,11 +32,12 @@ def metrics_table(result: dict[str, Any]) -> Table:
     table = Table(title="Plan simulation")
     table.add_column("group", no_wrap=True)
     table.add_column("n", justify="right")
-    for _, title in COLUMNS:
-        table.add_column(title, justify="right")
+    for metric in METRICS:
+        table.add_column(metric.label, justify="right")
 
     def row(name: str, m: dict[str, Any], end: bool = False) -> None:
-        table.add_row(name, str(m["n"]), *(f"{100 * m[key]:.1f}%" for key, _ in COLUMNS), end_section=end)
+        table.add_row(name, str(m["n"]), *(f"{100 * m[metric.name]:.1f}%" for metric in METRICS),
+                      end_section=end)
 
     row("overall", result["overall"], end=True)
     for key, prefix in (("by_split", "split"), ("by_task_type", "task")):

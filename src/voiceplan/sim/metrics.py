@@ -18,12 +18,11 @@ from typing import Any
 from tqdm import tqdm
 
 from voiceplan.datasets.example import Example
+from voiceplan.metric_table import NAMES
 from voiceplan.plans.parse import PlanError, PlanLike, parse_plan
 from voiceplan.sim.executor import Executor, default_executor
 from voiceplan.sim.goals import GoalResult, check_goals
 from voiceplan.sim.refs import WorldError
-
-METRICS: tuple[str, ...] = ("action_success", "ec", "sr", "gc", "empty", "invalid", "sr_or_empty")
 
 @dataclass
 class Score:
@@ -110,7 +109,7 @@ def evaluate(pairs: Iterable[tuple[PlanLike, Example]], executor: Executor | Non
 def _summary(scores: list[Score]) -> dict[str, Any]:
     n = len(scores)
     out: dict[str, Any] = {"n": n}
-    for m in METRICS:
+    for m in NAMES:
         out[m] = round(sum(float(getattr(s, m)) for s in scores) / n, 6) if n else 0.0
     out["n_invalid"] = sum(s.invalid for s in scores)
     out["n_empty"] = sum(s.empty for s in scores)
