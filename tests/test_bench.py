@@ -1,7 +1,7 @@
 """`make bench`'s command line: a wrong adapter is one clear line, before any model loads."""
 import pytest
 
-from voiceplan.bench import main
+from voiceplan.bench.run import main
 
 
 def test_planner_bench_rejects_a_missing_adapter(tmp_path, capsys):

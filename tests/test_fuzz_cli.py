@@ -388,7 +388,7 @@ def test_noise_bounds_its_work(capsys: pytest.CaptureFixture[str]) -> None:
 @pytest.fixture(scope="module")
 def examples_file(tmp_path_factory: pytest.TempPathFactory) -> tuple[Path, list[str]]:
     from voiceplan.io import write_jsonl
-    from voiceplan.sim.bench import synth_examples
+    from voiceplan.bench.simulator import synth_examples
 
     exs = synth_examples(8, seed=1)
     path = tmp_path_factory.mktemp("sim") / "examples.jsonl"

@@ -12,7 +12,7 @@ import jiwer
 import pytest
 
 from voiceplan.arenas.model import load_arena
-from voiceplan.asr.bench_noise import SWEEP, sample_commands
+from voiceplan.bench.noise import SWEEP, sample_commands
 from voiceplan.asr.noise import NoiseModel, catastrophic, catastrophic_examples, corrupt, hypotheses, noisy_copy
 from voiceplan.asr.wer import measure_wer, noise_summary, normalise_words, word_error_rate
 from voiceplan.datasets.example import Example
@@ -103,7 +103,7 @@ def test_same_seed_same_bytes_other_seed_differs(examples: list[Example], sweep:
 
 
 def test_output_does_not_depend_on_hash_seed() -> None:
-    script = ("from voiceplan.asr.noise import NoiseModel; from voiceplan.asr.bench_noise import sample_commands; "
+    script = ("from voiceplan.asr.noise import NoiseModel; from voiceplan.bench.noise import sample_commands; "
               "import json, random; m = NoiseModel(seed=3); t = sample_commands(n=40, seed=2); "
               "print(json.dumps([nb.hypotheses for nb in m.noisy_nbest(t, 0.3)] + "
               "[m.catastrophic(c, random.Random(1)) for c in t[:5]]))")

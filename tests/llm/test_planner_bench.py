@@ -26,7 +26,7 @@ def bench_data(tmp_path_factory) -> Path:
 @pytest.mark.slow
 def test_every_field_is_written(tiny_cfg: dict[str, Any], bench_data: Path, tmp_path: Path) -> None:
     from voiceplan.planners.llm import conf_group, pipeline_config
-    from voiceplan.planners.llm_bench import bench_planner
+    from voiceplan.bench.planner import bench_planner
 
     cfg = pipeline_config()
     cfg.model = OmegaConf.create(tiny_cfg)

@@ -11,7 +11,7 @@ from voiceplan.plans.schema import Plan, actions
 from voiceplan.plans.parse import parse_plan
 from voiceplan.sim.files import simulate_files
 from voiceplan.sim.metrics import aggregate, evaluate, score
-from voiceplan.sim.bench import bench_simulator, synth_examples
+from voiceplan.bench.simulator import bench_simulator, synth_examples
 from voiceplan.world import goals as g
 from voiceplan.world.state import Location, Person, WorldObject, WorldState
 

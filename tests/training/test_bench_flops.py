@@ -8,7 +8,7 @@ pytest.importorskip("torch")
 
 
 def test_step_flops_counts_what_is_computed():
-    from voiceplan.training.bench import step_flops
+    from voiceplan.bench.train import step_flops
 
     shape = {"linear_params": 1000, "hidden": 4, "layers": 2, "vocab": 10}
     whole = step_flops({"rows": 2, "width": 6, "prefix": 0, "head_tokens": 12}, shape)

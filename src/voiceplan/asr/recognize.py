@@ -10,7 +10,7 @@ CTranslate2 model, log-Mel features, tokenizer) and call CTranslate2's Whisper d
   start-of-transcript prompt and returns the logits at every position with `return_logits_vocab=True`;
   one call per time step for all live beams gives the next-token distributions (`step_function`).
   Each call re-reads the encoder output for every beam, so it costs several times beam search
-  (python -m voiceplan.asr.bench_speech --diverse). The groups' best hypotheses are ranked together
+  (python -m voiceplan.bench.asr --diverse). The groups' best hypotheses are ranked together
   with plain beam search's best (one more cheap call): with one beam per group, group 1 is only a
   greedy search, and beam search's 1-best is usually the better first hypothesis.
 

@@ -110,17 +110,6 @@ def schema_text(schema: Mapping[str, Any], backend: str = "llguidance") -> str:
     return json.dumps(schema, ensure_ascii=False)
 
 
-def outlines_processor(schema: Mapping[str, Any], model: Any, tokenizer: Any, backend: str) -> Any:
-    """outlines' own logits processor for `schema` (used by the benchmark that chose the backend)."""
-    import outlines
-    from outlines.backends import get_json_schema_logits_processor
-
-    steerable = outlines.from_transformers(model, tokenizer)
-    json_schema = outlines.types.JsonSchema(schema_text(schema, backend))
-    whitespace = "" if backend == "outlines_core" else None
-    return get_json_schema_logits_processor(backend, steerable, json_schema.schema, whitespace)
-
-
 class Grammar:
     """One arena's plan grammar compiled for one tokenizer (llguidance through outlines' backend).
 

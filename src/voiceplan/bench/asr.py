@@ -1,7 +1,7 @@
 """ASR benchmark for `make bench`: WER and seconds per command of the packaged Whisper models.
 
-Commands are GPSR-style templates (bench_speech.yaml) filled with one arena's words, spoken by
-espeak-ng and transcribed. Run: python -m voiceplan.asr.bench_speech [--n 20] [--diverse] [--out FILE]
+Commands are GPSR-style templates (asr_commands.yaml) filled with one arena's words, spoken by
+espeak-ng and transcribed. Run: python -m voiceplan.bench.asr [--n 20] [--diverse] [--out FILE]
 """
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ from voiceplan.io import write_json
 
 @lru_cache(maxsize=1)
 def _templates() -> list[str]:
-    with resources.files("voiceplan.asr").joinpath("bench_speech.yaml").open(encoding="utf-8") as fh:
+    with resources.files("voiceplan.bench").joinpath("asr_commands.yaml").open(encoding="utf-8") as fh:
         return list(yaml.safe_load(fh)["templates"])
 
 

@@ -1,4 +1,6 @@
-"""`make bench`: speed benchmarks, each written to reports/bench/<name>.json with the machine it ran on.
+"""`make bench` (`python -m voiceplan.bench [name ...]`): speed benchmarks, each written to
+reports/bench/<name>.json with the machine it ran on; the benchmark `<name>` is the module
+`voiceplan.bench.<name>`.
 
 Speed targets live here, not in unit tests: numbers depend on the machine and its load.
 """
@@ -35,7 +37,7 @@ def _dataset_examples(data_dir: Path) -> list:
 
 
 def bench_simulator_on_datasets(data_dir: Path) -> dict[str, Any]:
-    from voiceplan.sim.bench import bench_simulator
+    from voiceplan.bench.simulator import bench_simulator
 
     examples = _dataset_examples(data_dir)
     if not examples:
@@ -44,13 +46,13 @@ def bench_simulator_on_datasets(data_dir: Path) -> dict[str, Any]:
 
 
 def bench_noise_levels() -> dict[str, Any]:
-    from voiceplan.asr.bench_noise import bench_noise
+    from voiceplan.bench.noise import bench_noise
 
     return bench_noise(3000)
 
 
 def bench_speech() -> dict[str, Any]:
-    from voiceplan.asr.bench_speech import bench_asr
+    from voiceplan.bench.asr import bench_asr
 
     return bench_asr(20)
 
@@ -60,7 +62,7 @@ def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None,
     """The planner benchmark on the pipeline's configuration; `adapter` replaces its trained adapter (e.g. a
     `cpu_full` run's), since plan lengths, and so the times, depend on how well the model has learnt."""
     from voiceplan.planners.llm import pipeline_config
-    from voiceplan.planners.llm_bench import bench_planner
+    from voiceplan.bench.planner import bench_planner
 
     cfg = pipeline_config()
     if adapter is not None:
@@ -77,13 +79,13 @@ def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None,
 
 
 def bench_train() -> dict[str, Any]:
-    from voiceplan.training.bench import bench_training
+    from voiceplan.bench.train import bench_training
 
     return bench_training()
 
 
 def bench_grammar_backends() -> dict[str, Any]:
-    from voiceplan.planners.llm_bench import bench_grammar
+    from voiceplan.bench.grammar import bench_grammar
 
     return bench_grammar()
 
@@ -119,7 +121,3 @@ def main(argv: list[str] | None = None) -> int:
         write_json(Path(args.out) / f"{name}.json", result)
         print(f"{name}: written to {args.out}/{name}.json in {result['wall_s']} s")
     return 0
-
-
-if __name__ == "__main__":
-    raise SystemExit(main())

@@ -1,4 +1,4 @@
-# Command templates for the ASR benchmark (voiceplan.asr.bench_speech), filled with an arena's words.
+# Command templates for the ASR benchmark (voiceplan.bench.asr), filled with an arena's words.
 # GPSR-style phrasings; {object}, {placement}, {room}, {name}, {gesture} come from conf/env/<arena>.yaml.
 templates:
   - bring me a {object} from the {placement}

@@ -1,4 +1,4 @@
-"""Planner speed (`make bench` -> reports/bench/planner.json, grammar.json), all measured in one process on
+"""Planner speed (`make bench` -> reports/bench/planner.json), all measured in one process on
 the same commands and adapter: the naive baseline (one command at a time, plain `model.generate`, fp32 and
 again in the planner's number format) against the batched planner (bf16 where the CPU has it, shared prefix
 cached) without GCD and with GCD at batch sizes 8/16/32/64, the same batch without the prefix cache, and the
@@ -7,7 +7,6 @@ prompt-lookup drafts, and with the robot's decoding, conf/decoding/robot.yaml: t
 as a guess). It also records
 how many output lines change on a rerun with a fresh planner (must be 0: decoding is deterministic) and
 between batch sizes (different shapes round differently in bf16), and how often batched and naive agree.
-`grammar` compares the constrained-decoding backends.
 """
 from __future__ import annotations
 
@@ -243,64 +242,3 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
                        for name, recs in (("naive", naive_records), ("batched_gcd", gcd_records))}
     result["peak_rss_mb"] = _rss_mb()
     return result
-
-
-def bench_grammar(backends: tuple[str, ...] = ("llguidance", "outlines_core"), steps: int = 48,
-                  batch: int = 8, cfg: Any = None) -> dict[str, Any]:
-    """Grammar build time and masking cost per token for each backend on the robocup2024 grammar (with the
-    pipeline's tokenizer): the measurement behind the backend choice. outlines_core compiles the schema
-    to one regex/automaton; its `maxItems` blows the automaton up, so it is measured without that bound."""
-    from omegaconf import OmegaConf
-
-    from voiceplan.arenas.model import load_arena
-    from voiceplan.llm.grammar import Grammar, outlines_processor, plan_schema
-    from voiceplan.llm.models import ModelUnavailable, load_model
-
-    from voiceplan.planners.llm import pipeline_config
-
-    cfg = cfg if cfg is not None else pipeline_config()
-    try:
-        loaded = load_model(OmegaConf.to_container(cfg.model, resolve=True), dtype="fp32")
-    except ModelUnavailable as exc:
-        return {"skipped": str(exc)}
-    arena = load_arena("robocup2024")
-    options = OmegaConf.to_container(cfg.decoding.grammar, resolve=True)
-    vocab = len(loaded.tokenizer)
-    out: dict[str, Any] = {"arena": arena.name, "batch": batch, "steps": steps}
-    for backend in backends:
-        opts = {**options, "max_actions": None} if backend == "outlines_core" else options
-        schema = plan_schema(arena, opts)
-        start = time.perf_counter()
-        if backend == "llguidance":
-            grammar = Grammar(schema, loaded.model, loaded.tokenizer)
-        else:
-            processor = outlines_processor(schema, loaded.model, loaded.tokenizer, backend)
-        build = time.perf_counter() - start
-        torch.manual_seed(0)
-        spent, tokens = 0.0, 0
-        if backend == "llguidance":
-            constraint = grammar.start(batch)
-            rows = list(range(batch))
-            for _ in range(steps):
-                logits = torch.randn(len(rows), vocab)
-                t = time.perf_counter()
-                constraint.mask(logits, rows)
-                chosen = logits.argmax(-1).tolist()
-                rows = [r for r, tok in zip(rows, chosen) if constraint.consume(r, tok)]
-                spent += time.perf_counter() - t
-                tokens += len(chosen)
-                if not rows:
-                    break
-        else:
-            processor.reset()
-            ids = torch.zeros((batch, 0), dtype=torch.long)
-            for _ in range(steps):
-                logits = torch.randn(batch, vocab)
-                t = time.perf_counter()
-                logits = processor(ids, logits)
-                spent += time.perf_counter() - t
-                ids = torch.cat([ids, logits.argmax(-1)[:, None]], dim=1)
-                tokens += batch
-        out[backend] = {"build_s": round(build, 2), "ms_per_token": round(1000 * spent / max(1, tokens), 3),
-                        "schema": "no maxItems" if backend == "outlines_core" else "full"}
-    return out
