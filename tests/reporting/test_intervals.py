@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import pytest
 
-from voiceplan.reporting.intervals import Interval, difference, pooled, verdict, wilson
+from voiceplan.reporting.intervals import Interval, difference, verdict, wilson
 from voiceplan.reporting.results import with_intervals
 
 
@@ -17,12 +17,10 @@ def test_wilson_matches_the_textbook_values():
     assert wilson(0.5, 0) == Interval(0.0, 1.0)              # nothing measured: nothing known
 
 
-def test_a_difference_and_pooled_splits():
+def test_a_difference():
     drop = difference(0.2, 100, 0.2, 100)
     assert drop.low < 0 < drop.high and drop.low == pytest.approx(-drop.high)
     assert difference(0.9, 200, 0.1, 200).low > 0.7
-    rate, interval = pooled([0.1, 0.3], [10, 10])
-    assert rate == pytest.approx(0.2) and interval.contains(0.2)
 
 
 def test_reproduced_means_inside_or_above_where_higher_is_better():

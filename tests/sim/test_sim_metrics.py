@@ -10,7 +10,7 @@ from voiceplan.io import read_json
 from voiceplan.plans.schema import Plan, actions
 from voiceplan.plans.parse import parse_plan
 from voiceplan.sim.files import simulate_files
-from voiceplan.sim.metrics import aggregate, evaluate, score
+from voiceplan.sim.metrics import aggregate, score
 from voiceplan.bench.simulator import bench_simulator, synth_examples
 from voiceplan.world import goals as g
 from voiceplan.world.state import Location, Person, WorldObject, WorldState
@@ -107,11 +107,11 @@ def test_parse_plan_round_trip():
     assert parse_plan(BRING.to_json()) == BRING
 
 
-def test_evaluate_and_aggregate_groups():
+def test_scores_aggregate_by_group():
     exs = [example("a", split="valid", task="bring_me"), example("b", split="valid", task="bring_me"),
            example("c", split="test", **CATASTROPHIC), example("d", split="test")]
     plans = [BRING, "garbage", Plan(), Plan()]
-    scores = evaluate(list(zip(plans, exs)), progress=False)
+    scores = [score(plan, ex) for plan, ex in zip(plans, exs)]
     agg = aggregate(scores, exs)
     assert set(agg) == {"overall", "by_split", "by_task_type", "by_source"}
     o = agg["overall"]
@@ -192,7 +192,7 @@ def test_cli_simulate(files, capsys):
 
 def test_synthetic_ground_truth_always_succeeds():
     exs = synth_examples(150, seed=3, n_worlds=30)
-    scores = evaluate([(e.plan, e) for e in exs], progress=False)
+    scores = [score(e.plan, e) for e in exs]
     failures = [(s.id, s.reason, s.failed_goals) for s in scores if s.sr != 1]
     assert not failures
     assert {e.task_type for e in exs} >= {"bring_me", "take_to", "greet", "count_objects", "guide",

@@ -52,8 +52,6 @@ from voiceplan.datasets.example import Example
 from voiceplan.plans.schema import Plan
 from voiceplan.world.goals import GOALS
 
-REGIMES = ("clean", "simple", "catastrophic")
-
 
 def derive_rng(seed: int, *parts: object) -> random.Random:
     """A generator that depends only on the seed and the given parts (stable across runs and Pythons)."""

@@ -44,14 +44,6 @@ def wilson(rate: float, n: int, confidence: float = CONFIDENCE) -> Interval:
     return Interval(float(ci.low), float(ci.high))
 
 
-def pooled(rates: list[float], sizes: list[int], confidence: float = CONFIDENCE) -> tuple[float, Interval]:
-    """Several splits' rates as one: the share over all their commands, and its Wilson interval."""
-    n = sum(sizes)
-    successes = sum(round(r * s) for r, s in zip(rates, sizes))
-    rate = successes / n if n else 0.0
-    return rate, wilson(rate, n, confidence)
-
-
 def difference(rate_a: float, n_a: int, rate_b: float, n_b: int, confidence: float = CONFIDENCE) -> Interval:
     """Newcombe's hybrid score interval of rate_a - rate_b (independent samples)."""
     a, b = wilson(rate_a, n_a, confidence), wilson(rate_b, n_b, confidence)

@@ -2,7 +2,6 @@
 
     execute(plan, world) -> Execution            run a plan; where and why it stopped; final state
     score(plan_like, example) -> Score           one example's action success, EC, SR, GC, empty, invalid
-    evaluate(pairs) -> list[Score]               many (plan, example) pairs, with progress
     aggregate(scores, examples) -> dict          overall / by_split / by_task_type / by_source means
     simulate_files(plans_jsonl, examples_jsonl)  the `voiceplan simulate` command as a function
 

@@ -11,11 +11,9 @@ any other plan scores 0 everywhere.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from typing import Any
-
-from tqdm import tqdm
 
 from voiceplan.datasets.example import Example
 from voiceplan.metric_table import NAMES
@@ -95,15 +93,6 @@ def score(plan_like: PlanLike, example: Example, executor: Executor | None = Non
     return Score(**base, invalid=False, empty=False, action_success=same, ec=run.executed / n, sr=sr, gc=gc,
                  sr_or_empty=sr, n_actions=n, executed=run.executed, stopped_at=run.stopped_at, reason=run.reason,
                  goals_met=met, goals_total=total, failed_goals=[r.describe() for r in results if not r.met])
-
-
-def evaluate(pairs: Iterable[tuple[PlanLike, Example]], executor: Executor | None = None,
-             progress: bool = True) -> list[Score]:
-    """Score (plan, example) pairs, with a progress bar."""
-    ex = executor or default_executor()
-    total = len(pairs) if isinstance(pairs, Sequence) else None
-    return [score(plan, example, ex) for plan, example in tqdm(pairs, total=total, desc="simulate", unit="plan",
-                                                                  disable=not progress)]
 
 
 def _summary(scores: list[Score]) -> dict[str, Any]:
