@@ -15,7 +15,7 @@ from voiceplan.commands import egpsr, gpsr
 from voiceplan.commands.builder import NotExecutable, WorldBuilder
 from voiceplan.commands.generate import generate_split
 from voiceplan.commands.registry import TaskContext, task_kinds
-from voiceplan.commands.draft import Draft
+from voiceplan.commands.recipe_command import RecipeCommand
 from voiceplan.commands.map_check import leaves_out_location, nearest_in_map_check
 from voiceplan.commands.objects import object_matches
 from voiceplan.commands.templates import count_templates, render
@@ -162,14 +162,14 @@ def test_generate_split_counts(family, n):
 def test_every_template_is_spoken(family, monkeypatch):
     """Each template of each kind is drawn and completes (no missing word, no wrong recipe)."""
     used: set[tuple[str, str]] = set()
-    finish = Draft.finish
+    finish = RecipeCommand.finish
 
     def recording(self, *args, **kwargs):
         sample = finish(self, *args, **kwargs)
         used.add((self.kind, self.template))
         return sample
 
-    monkeypatch.setattr(Draft, "finish", recording)
+    monkeypatch.setattr(RecipeCommand, "finish", recording)
     arena = load_arena("gpsr2018")
     for kind in task_kinds(family):
         # enough draws that every template of a kind with many variants comes up (seeded: deterministic)

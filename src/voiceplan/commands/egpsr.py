@@ -1,14 +1,14 @@
 """The older EGPSR command family: our own templates for its task kinds, with ground truth.
 
 EGPSR commands are longer and use more action types than GPSR. As in `gpsr.py`, each task kind draws a
-template variant (one plan shape) and builds world, plan and goals into a `Draft` with the recipes of
+template variant (one plan shape) and builds world, plan and goals into a `RecipeCommand` with the recipes of
 `recipes.py`. Template syntax: `templates.py`.
 """
 from __future__ import annotations
 
 from voiceplan.commands import recipes
 from voiceplan.commands.builder import NotExecutable
-from voiceplan.commands.draft import Draft
+from voiceplan.commands.recipe_command import RecipeCommand
 from voiceplan.commands.places import person_spots
 from voiceplan.commands.registry import Sample, TaskContext, task
 from voiceplan.language.vocabulary import vocabulary
@@ -145,13 +145,13 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
 }
 
 
-def _person_by(d: recipes.Draft) -> str:
+def _person_by(d: recipes.RecipeCommand) -> str:
     return d.rng.choice(["name", "desc", "desc", "at"])
 
 
 @task("egpsr", "bring_by_description")
 def bring_by_description(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "bring_by_description", TEMPLATES)
+    d = RecipeCommand(ctx, "bring_by_description", TEMPLATES)
     v = d.variant
     if v == "category_me":
         var, ref = recipes.fetch_named(d, "category")
@@ -168,7 +168,7 @@ def bring_by_description(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "store")
 def store(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "store", TEMPLATES)
+    d = RecipeCommand(ctx, "store", TEMPLATES)
     v = d.variant
     if v == "two":
         recipes.move_two(d)
@@ -181,7 +181,7 @@ def store(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "bring_to_person")
 def bring_to_person(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "bring_to_person", TEMPLATES)
+    d = RecipeCommand(ctx, "bring_to_person", TEMPLATES)
     if d.variant == "superlative":
         var, ref, _ = recipes.fetch_superlative(d, any_object=d.rng.random() < 0.25)
         d.add([a("pick", object=var)])
@@ -193,7 +193,7 @@ def bring_to_person(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "chained_triple")
 def chained_triple(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "chained_triple", TEMPLATES)
+    d = RecipeCommand(ctx, "chained_triple", TEMPLATES)
     v = d.variant
     if v == "go_find_bring":
         var, ref = recipes.fetch_from_room(d)
@@ -225,21 +225,21 @@ def chained_triple(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "count_objects")
 def count_objects(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "count_objects", TEMPLATES)
+    d = RecipeCommand(ctx, "count_objects", TEMPLATES)
     recipes.count_objects(d, room_scope=d.variant == "room")
     return d.finish()
 
 
 @task("egpsr", "count_people")
 def count_people(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "count_people", TEMPLATES)
+    d = RecipeCommand(ctx, "count_people", TEMPLATES)
     recipes.count_people(d, desc_share=1.0 if d.variant == "described" else 0.0)
     return d.finish()
 
 
 @task("egpsr", "describe_person")
 def describe_person(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "describe_person", TEMPLATES)
+    d = RecipeCommand(ctx, "describe_person", TEMPLATES)
     attribute = d.variant
     # a description must not give the answer away
     kinds = [k for k in ("gesture", "pose", "clothing", "gender") if k != attribute]
@@ -251,7 +251,7 @@ def describe_person(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "describe_objects")
 def describe_objects(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "describe_objects", TEMPLATES)
+    d = RecipeCommand(ctx, "describe_objects", TEMPLATES)
     if d.variant == "color":
         var, target_id, _ = recipes.fetch_colored(d, ref_mode=d.rng.choice(["object", "object", "category"]))
     else:
@@ -263,7 +263,7 @@ def describe_objects(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "retrieve_from_storage")
 def retrieve_from_storage(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "retrieve_from_storage", TEMPLATES)
+    d = RecipeCommand(ctx, "retrieve_from_storage", TEMPLATES)
     var, ref = recipes.fetch_from_room(d, d.rng.choice(["name", "name", "category"]))
     if d.variant == "me":
         d.deliver_to_operator(var, ref)
@@ -276,7 +276,7 @@ def retrieve_from_storage(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "doors")
 def doors(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "doors", TEMPLATES)
+    d = RecipeCommand(ctx, "doors", TEMPLATES)
     v = d.variant
     door_names = [loc.name for loc in d.arena.locations if loc.door]
     if not door_names:
@@ -300,7 +300,7 @@ def doors(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "find_object")
 def find_object(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "find_object", TEMPLATES)
+    d = RecipeCommand(ctx, "find_object", TEMPLATES)
     v = d.variant
     if v in ("room", "at"):
         recipes.find_object_in(d, room_scope=v == "room")
@@ -315,7 +315,7 @@ def find_object(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "follow_guide")
 def follow_guide(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "follow_guide", TEMPLATES)
+    d = RecipeCommand(ctx, "follow_guide", TEMPLATES)
     person, var, where = d.meet(d.rng.choice(["name", "name", "desc"]))
     if d.variant == "follow":
         recipes.follow(d, person, var, None)
@@ -330,7 +330,7 @@ def follow_guide(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "greet")
 def greet(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "greet", TEMPLATES)
+    d = RecipeCommand(ctx, "greet", TEMPLATES)
     person, var, _ = d.meet(_person_by(d))
     recipes.greet(d, person, var)
     return d.finish()
@@ -341,7 +341,7 @@ def offer_to_all(ctx: TaskContext) -> Sample:
     """Everyone in a room: the robot visits each spot of the room in map order (surfaces, then the other
     locations; never doors) and offers to the one person standing there. The world puts exactly one
     person on every spot and no other person in the room, so the plan reaches everyone."""
-    d = Draft(ctx, "offer_to_all", TEMPLATES)
+    d = RecipeCommand(ctx, "offer_to_all", TEMPLATES)
     room = d.person_room()
     d.set("room", room)
     spots = sorted(person_spots(d.arena, room), key=lambda loc: not loc.placement)
@@ -358,7 +358,7 @@ def offer_to_all(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "meet_and_greet")
 def meet_and_greet(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "meet_and_greet", TEMPLATES)
+    d = RecipeCommand(ctx, "meet_and_greet", TEMPLATES)
     v = d.variant
     if v in ("greet_by_name", "name_to_me"):
         person, var, _ = d.meet("at", named=True)
@@ -385,7 +385,7 @@ def meet_and_greet(ctx: TaskContext) -> Sample:
 def pour(ctx: TaskContext) -> Sample:
     """Pouring is not an executor action: the plan brings the drink to the container, finds the container
     and puts the drink down beside it (fetch drink; move_to + find_object container; place)."""
-    d = Draft(ctx, "pour", TEMPLATES)
+    d = RecipeCommand(ctx, "pour", TEMPLATES)
     containers = [o for o in d.arena.objects if o.name in vocabulary()["pour_containers"]]
     drinks = [o for o in d.arena.objects if "drink" in o.category]
     if not containers or not drinks:
@@ -412,7 +412,7 @@ def pour(ctx: TaskContext) -> Sample:
 
 @task("egpsr", "serve")
 def serve(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "serve", TEMPLATES)
+    d = RecipeCommand(ctx, "serve", TEMPLATES)
     v = d.variant
     if v == "two":
         recipes.move_two(d, party=True)

@@ -1,13 +1,13 @@
 """The older GPSR command family: our own templates for its 9 task kinds, with ground truth.
 
 Each task kind draws one of its template variants (a variant is one plan shape), builds the world and
-plan into a `Draft` with the recipes of `recipes.py`, and speaks the template. Template syntax: see
+plan into a `RecipeCommand` with the recipes of `recipes.py`, and speaks the template. Template syntax: see
 `templates.py` (slot words such as `{object}`, `{who}`, `{in_where}`; verb groups such as `{v_take}`).
 """
 from __future__ import annotations
 
 from voiceplan.commands import recipes
-from voiceplan.commands.draft import Draft
+from voiceplan.commands.recipe_command import RecipeCommand
 from voiceplan.commands.registry import Sample, TaskContext, task
 from voiceplan.language.vocabulary import vocabulary
 from voiceplan.plans.schema import OPERATOR
@@ -127,7 +127,7 @@ TEMPLATES: dict[str, dict[str, list[str]]] = {
 
 @task("gpsr", "find_people")
 def find_people(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "find_people", TEMPLATES)
+    d = RecipeCommand(ctx, "find_people", TEMPLATES)
     v = d.variant
     if v in ("name_at", "name_desc"):
         person, var, _ = d.meet("at" if v == "name_at" else "desc", "room", named=True)
@@ -158,7 +158,7 @@ def find_people(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "find_objects")
 def find_objects(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "find_objects", TEMPLATES)
+    d = RecipeCommand(ctx, "find_objects", TEMPLATES)
     v = d.variant
     if v in ("find_room", "find_at"):
         recipes.find_object_in(d, room_scope=v == "find_room")
@@ -173,7 +173,7 @@ def find_objects(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "guide")
 def guide(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "guide", TEMPLATES)
+    d = RecipeCommand(ctx, "guide", TEMPLATES)
     person, var, where = d.meet("name" if d.variant == "named" else "desc")
     recipes.guide_to(d, person, var, d.destination_away_from(where))
     return d.finish()
@@ -181,7 +181,7 @@ def guide(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "follow")
 def follow(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "follow", TEMPLATES)
+    d = RecipeCommand(ctx, "follow", TEMPLATES)
     if d.variant == "me":
         destination = d.destination_away_from(d.arena.start)
         d.slots["person"] = OPERATOR
@@ -194,7 +194,7 @@ def follow(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "follow_out_and_back")
 def follow_out_and_back(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "follow_out_and_back", TEMPLATES)
+    d = RecipeCommand(ctx, "follow_out_and_back", TEMPLATES)
     person, var, where = d.meet(d.rng.choice(["name", "name", "desc"]))
     destination = d.destination_away_from(where, also=[d.arena.start])
     recipes.follow(d, person, var, destination)
@@ -207,7 +207,7 @@ def follow_out_and_back(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "incomplete")
 def incomplete(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "incomplete", TEMPLATES)
+    d = RecipeCommand(ctx, "incomplete", TEMPLATES)
     if d.variant == "something":
         spec = d.object_spec()
         source = d.source_for(spec)
@@ -238,7 +238,7 @@ def incomplete(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "deliver")
 def deliver(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "deliver", TEMPLATES)
+    d = RecipeCommand(ctx, "deliver", TEMPLATES)
     var, ref = recipes.fetch_named(d, d.rng.choice(["name", "name", "name", "category"]))
     if d.variant == "place":
         d.place_elsewhere(var, ref, exclude=[d.slots["source"]])
@@ -251,7 +251,7 @@ def deliver(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "complex_manipulation")
 def complex_manipulation(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "complex_manipulation", TEMPLATES)
+    d = RecipeCommand(ctx, "complex_manipulation", TEMPLATES)
     v = d.variant
     if v.startswith("superlative"):
         var, _, target = recipes.fetch_superlative(d, room_scope=v == "superlative_room",
@@ -272,7 +272,7 @@ def complex_manipulation(ctx: TaskContext) -> Sample:
 
 @task("gpsr", "party_host")
 def party_host(ctx: TaskContext) -> Sample:
-    d = Draft(ctx, "party_host", TEMPLATES)
+    d = RecipeCommand(ctx, "party_host", TEMPLATES)
     v = d.variant
     dialogue = vocabulary()["dialogue"]
     if v == "serve":

@@ -1,9 +1,9 @@
 """The recipes of the GPSR and EGPSR families: each builds one piece of a command at once.
 
-EGPSR grew out of GPSR, so their task kinds overlap. A recipe takes a Draft and adds what the world must
-hold, the ground-truth plan steps (through `voiceplan.plans.steps`), the goals, the frame slots and the
-words a template speaks -- and guards the distractors that would change the answer. The family modules
-(`gpsr.py`, `egpsr.py`) hold their templates and combine recipes.
+EGPSR grew out of GPSR, so their task kinds overlap. A recipe takes a RecipeCommand and adds what the
+world must hold, the ground-truth plan steps (through `voiceplan.plans.steps`), the goals, the frame slots
+and the words a template speaks -- and guards the distractors that would change the answer. The family
+modules (`gpsr.py`, `egpsr.py`) hold their templates and combine recipes.
 
 Ground-truth conventions beyond docs/actions.md ("Plan conventions") that a parser must reproduce:
 - "the person at the couch" is `find_person(person)` at that location (nobody else stands there);
@@ -32,7 +32,7 @@ from collections.abc import Sequence
 
 from voiceplan.arenas.model import ArenaObject
 from voiceplan.commands.builder import NotExecutable
-from voiceplan.commands.draft import Draft
+from voiceplan.commands.recipe_command import RecipeCommand
 from voiceplan.commands.objects import metric, object_colors, object_matches, spec_matches
 from voiceplan.commands.people import sample_who
 from voiceplan.commands.places import distance_from_start
@@ -48,12 +48,12 @@ from voiceplan.world.state import Person, WorldObject
 DESCRIPTIONS = ("gesture", "pose", "clothing", "gender")
 
 
-# Each takes a Draft, builds its piece of world/plan/goals and sets words; the family modules pick the
+# Each takes a RecipeCommand, builds its piece of world/plan/goals and sets words; the family modules pick the
 # templates. Words they set: object, object2, objects (plural), source, source2, destination, room,
 # who, where, in_where, pron, poss, subj_is (and the same with suffix 2), topic, superlative, color,
 # group, thing, door, container, back, attribute.
 
-def object_word(d: Draft, spec: ArenaObject, mode: str) -> tuple[str, str]:
+def object_word(d: RecipeCommand, spec: ArenaObject, mode: str) -> tuple[str, str]:
     """(reference, phrase) naming an object: `name` ("coke", "the coke") or `category` ("drink", "a drink")."""
     if mode == "name":
         return spec.name, f"the {spec.name}"
@@ -61,13 +61,13 @@ def object_word(d: Draft, spec: ArenaObject, mode: str) -> tuple[str, str]:
     return singular, article(singular)
 
 
-def sample_object_ref(d: Draft, mode: str) -> tuple[ArenaObject, str, str]:
+def sample_object_ref(d: RecipeCommand, mode: str) -> tuple[ArenaObject, str, str]:
     """A random object with its reference and phrase (see `object_word`)."""
     spec = d.object_spec()
     return (spec, *object_word(d, spec, mode))
 
 
-def place_named(d: Draft, spec: ArenaObject, mode: str, room_scope: bool = False,
+def place_named(d: RecipeCommand, spec: ArenaObject, mode: str, room_scope: bool = False,
                 exclude_sources: Sequence[str] = (), suffix: str = "") -> tuple[str, str]:
     """Put an object of `spec` where it is kept (`source_for`), or anywhere in that place's room with
     `room_scope`; words `object` (see `object_word`) and `source` or `room`, each with `suffix` appended.
@@ -81,7 +81,7 @@ def place_named(d: Draft, spec: ArenaObject, mode: str, room_scope: bool = False
     return where, ref
 
 
-def fetch_named(d: Draft, mode: str = "name", exclude_sources: Sequence[str] = ()) -> tuple[str, str]:
+def fetch_named(d: RecipeCommand, mode: str = "name", exclude_sources: Sequence[str] = ()) -> tuple[str, str]:
     """An object on a placement, fetched: words `object` ("the coke"/"a drink") and `source`.
 
     Returns (variable, goal reference).
@@ -90,13 +90,14 @@ def fetch_named(d: Draft, mode: str = "name", exclude_sources: Sequence[str] = (
     return d.fetch(source, ref), ref
 
 
-def fetch_from_room(d: Draft, mode: str = "name") -> tuple[str, str]:
+def fetch_from_room(d: RecipeCommand, mode: str = "name") -> tuple[str, str]:
     """An object somewhere in a room, searched and fetched there (words `object`, `room`)."""
     room, ref = place_named(d, d.object_spec(), mode, room_scope=True)
     return d.fetch(room, ref), ref
 
 
-def fetch_superlative(d: Draft, room_scope: bool = False, any_object: bool = False) -> tuple[str, str, WorldObject]:
+def fetch_superlative(d: RecipeCommand, room_scope: bool = False,
+                      any_object: bool = False) -> tuple[str, str, WorldObject]:
     """"the heaviest drink on the counter": words `superlative`, `object`, `source` or `room`.
 
     Returns (variable, goal reference = the extreme object's id, that object). Does not pick it up.
@@ -117,7 +118,7 @@ def fetch_superlative(d: Draft, room_scope: bool = False, any_object: bool = Fal
     return d.find_object(where, ref, superlative), target.id, target
 
 
-def fetch_colored(d: Draft, room_scope: bool = False, ref_mode: str = "name") -> tuple[str, str, WorldObject]:
+def fetch_colored(d: RecipeCommand, room_scope: bool = False, ref_mode: str = "name") -> tuple[str, str, WorldObject]:
     """"the red cup on the storage table": a coloured object, and maybe the same one in another colour.
 
     `ref_mode` says how it is named: `name` (cup), `category` (tableware) or `object`. Words `color`,
@@ -140,7 +141,7 @@ def fetch_colored(d: Draft, room_scope: bool = False, ref_mode: str = "name") ->
     return d.find_object(where, ref, color), target.id, target
 
 
-def nearest_source(d: Draft, ref: str, spec: ArenaObject) -> str:
+def nearest_source(d: RecipeCommand, ref: str, spec: ArenaObject) -> str:
     """Incomplete commands ("bring me a drink"): where the plan goes is the placement nearest to the
     robot's start (straight line) that holds a matching object. One or two matching objects are placed;
     distractor matches are kept only farther away, so the nearest stays unique."""
@@ -162,79 +163,79 @@ def nearest_source(d: Draft, ref: str, spec: ArenaObject) -> str:
     return nearest
 
 
-def guide_to(d: Draft, person: Person, var: str, destination: str) -> None:
+def guide_to(d: RecipeCommand, person: Person, var: str, destination: str) -> None:
     d.add([a("guide", person=var, destination=destination)])
     d.goal(Guided(person=person.id, location=destination), PersonAt(person=person.id, location=destination))
 
 
-def follow(d: Draft, person: Person, var: str, destination: str | None) -> None:
+def follow(d: RecipeCommand, person: Person, var: str, destination: str | None) -> None:
     d.add([a("follow", person=var, destination=destination)])
     d.goal(Followed(person=person.id, location=destination))
 
 
-def follow_operator(d: Draft, destination: str) -> None:
+def follow_operator(d: RecipeCommand, destination: str) -> None:
     """"follow me to the kitchen": the operator is with the robot from the start, nothing to find."""
     d.add([a("follow", person=OPERATOR, destination=destination)])
     d.goal(Followed(person=OPERATOR, location=destination))
 
 
-def greet(d: Draft, person: Person, var: str) -> None:
+def greet(d: RecipeCommand, person: Person, var: str) -> None:
     text = vocabulary()["dialogue"]["greeting"]
     d.add(steps.say_to(var, text))
     d.goal(Told(person=person.id, text=text))
 
 
-def tell_person_topic(d: Draft, person: Person, var: str, topic: str) -> None:
+def tell_person_topic(d: RecipeCommand, person: Person, var: str, topic: str) -> None:
     d.add(steps.say_to(var, topic))
     d.goal(Told(person=person.id, text=topic))
 
 
-def answer(d: Draft, person: Person, var: str) -> None:
+def answer(d: RecipeCommand, person: Person, var: str) -> None:
     d.add([a("answer_question", person=var)])
     d.goal(Answered(person=person.id))
 
 
-def found(d: Draft, person: Person) -> None:
+def found(d: RecipeCommand, person: Person) -> None:
     d.goal(FoundPerson(person=person.id))
 
 
-def found_object(d: Draft, ref: str) -> None:
+def found_object(d: RecipeCommand, ref: str) -> None:
     d.goal(FoundObject(object=ref))
 
 
-def robot_at(d: Draft, where: str) -> None:
+def robot_at(d: RecipeCommand, where: str) -> None:
     d.goal(RobotAt(location=where))
 
 
-def go_and_stay(d: Draft, key: str, where: str) -> None:
+def go_and_stay(d: RecipeCommand, key: str, where: str) -> None:
     """"... and go to the kitchen": slot/word `key`, a move, and the robot ends there."""
     d.set(key, where)
     d.add(steps.go(where))
     robot_at(d, where)
 
 
-def come_back_to_operator(d: Draft) -> None:
+def come_back_to_operator(d: RecipeCommand) -> None:
     """"... and come back to me": the operator stands at the robot's start (slot `back`)."""
     d.slots["back"] = OPERATOR
     d.add(steps.go(OPERATOR))
     robot_at(d, d.arena.start)
 
 
-def describe_and_tell(d: Draft, person: Person, var: str, attribute: str) -> None:
+def describe_and_tell(d: RecipeCommand, person: Person, var: str, attribute: str) -> None:
     """Describe one attribute of a found person and tell it to the operator."""
     steps_, info = steps.describe_person(d.vars, var, attribute)
     d.add(steps_)
     d.tell_operator_var(info, {"attribute": attribute, "person": person.id})
 
 
-def count_and_tell(d: Draft, where: str, obj: str | None = None, person: str | None = None,
+def count_and_tell(d: RecipeCommand, where: str, obj: str | None = None, person: str | None = None,
                    info: str | None = None) -> None:
     steps_, var = steps.count_at(d.vars, where, obj=obj, person=person, info=info)
     d.add(steps_)
     d.tell_operator_var(var, {"count": obj if obj is not None else person, "info": info, "in": where})
 
 
-def count_objects(d: Draft, room_scope: bool) -> None:
+def count_objects(d: RecipeCommand, room_scope: bool) -> None:
     """"tell me how many drinks there are on the counter": words `objects`, `source` or `room`."""
     spec = d.object_spec()
     category, _ = d.category_of(spec)
@@ -249,7 +250,7 @@ def count_objects(d: Draft, room_scope: bool) -> None:
     count_and_tell(d, where, obj=ref)
 
 
-def count_people(d: Draft, desc_share: float = 0.8) -> None:
+def count_people(d: RecipeCommand, desc_share: float = 0.8) -> None:
     """"tell me how many people waving are in the kitchen": words `group`, `room`."""
     room = d.person_room()
     d.set("room", room)
@@ -264,7 +265,7 @@ def count_people(d: Draft, desc_share: float = 0.8) -> None:
     count_and_tell(d, room, person="person", info=info)
 
 
-def find_object_in(d: Draft, room_scope: bool, mode: str | None = None) -> None:
+def find_object_in(d: RecipeCommand, room_scope: bool, mode: str | None = None) -> None:
     """"find the coke in the kitchen" / "find a drink on the counter": words `object`, `room`/`source`."""
     mode = mode or d.rng.choice(["name", "category"])
     where, ref = place_named(d, d.object_spec(), mode, room_scope)
@@ -272,20 +273,20 @@ def find_object_in(d: Draft, room_scope: bool, mode: str | None = None) -> None:
     found_object(d, ref)
 
 
-def party_category(d: Draft) -> str:
+def party_category(d: RecipeCommand) -> str:
     """Something to serve: a drink, snack, fruit or food category when the arena has them."""
     cats = [c.name for c in d.arena.categories if any(w in c.name for w in ("drink", "snack", "fruit", "food"))]
     return d.rng.choice(cats) if cats else d.object_spec().category
 
 
-def fetch_party_object(d: Draft) -> tuple[str, str]:
+def fetch_party_object(d: RecipeCommand) -> tuple[str, str]:
     """A drink/snack/... on a placement, fetched; words `object` (name or category) and `source`."""
     spec = d.object_spec(party_category(d))
     source, ref = place_named(d, spec, d.rng.choice(["name", "category"]))
     return d.fetch(source, ref), ref
 
 
-def pick_and_deliver(d: Draft, var: str, target: WorldObject, to_placement: bool) -> None:
+def pick_and_deliver(d: RecipeCommand, var: str, target: WorldObject, to_placement: bool) -> None:
     """Pick up a found object, then put it on another placement (word `destination`) or bring it to the operator."""
     d.add([a("pick", object=var)])
     if to_placement:
@@ -294,7 +295,7 @@ def pick_and_deliver(d: Draft, var: str, target: WorldObject, to_placement: bool
         d.deliver_to_operator(var, target.id)
 
 
-def move_two(d: Draft, party: bool = False) -> None:
+def move_two(d: RecipeCommand, party: bool = False) -> None:
     """"put the fork and the spoon from the table on the counter": two different objects (of a party
     category with `party`), two fetch-and-place rounds (one hand).
 
@@ -312,7 +313,7 @@ def move_two(d: Draft, party: bool = False) -> None:
         d.place_on(d.fetch(source, spec.name), destination, spec.name)
 
 
-def offer_text(d: Draft) -> str:
+def offer_text(d: RecipeCommand) -> str:
     """"offer a drink / something to eat / a coke to ...": sets word `thing`, returns what the robot says."""
     things = list(vocabulary()["dialogue"]["offer_things"])
     things += [article(o.name) for o in d.arena.objects_in(party_category(d))]

@@ -4,7 +4,7 @@ and the rules that keep its ground truth unique while distractors are added.
 A task places what its plan needs (the cola on the kitchen cabinet, a waving person in the kitchen),
 registers which later objects and people would change the answer, then `world()` fills the arena
 with distractors that pass those rules. gpsr2024 tasks call `sample()` with the steps and goals they
-built; the GPSR/EGPSR recipes write into a `Draft` (draft.py), a Scene that also accumulates the plan.
+built; the GPSR/EGPSR recipes write into a `RecipeCommand` (recipe_command.py), a Scene that also accumulates the plan.
 """
 from __future__ import annotations
 

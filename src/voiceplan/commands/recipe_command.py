@@ -1,9 +1,9 @@
-"""The draft of one GPSR/EGPSR command: the scene plus the command being written into it.
+"""One GPSR/EGPSR command built from recipes: the scene plus the command being written into it.
 
 Their recipes (recipes.py) compose: "take the cup from the desk" + "and bring it to the person waving
 in the kitchen" each add plan steps, goals, frame slots and template words, and guard the distractors
-that would change the answer. A Draft collects those pieces and, at `finish`, adds the distractors and
-speaks the template drawn at the start. gpsr2024 tasks are one function each, so they use the Scene
+that would change the answer. A RecipeCommand collects those pieces and, at `finish`, adds the
+distractors and speaks the template drawn at the start. gpsr2024 tasks are one function each, so they use the Scene
 directly and pass their steps and goals to `Scene.sample`.
 """
 from __future__ import annotations
@@ -29,7 +29,7 @@ from voiceplan.world.goals import Goal, Holding, ObjectAt, Told
 from voiceplan.world.state import Person, WorldObject
 
 
-class Draft(Scene):
+class RecipeCommand(Scene):
     """One command being generated: a Scene that also holds its template, plan, goals, frame slots and words.
 
     The template is drawn first (variant uniformly, then a template of it) because it decides which
@@ -38,7 +38,7 @@ class Draft(Scene):
     """
 
     def __init__(self, ctx: TaskContext, kind: str, family: Mapping[str, Templates]) -> None:
-        """A draft of task kind `kind`, with a template of the family's table (kind -> variant -> templates)."""
+        """A command of task kind `kind`, with a template of the family's table (kind -> variant -> templates)."""
         super().__init__(ctx)
         self.kind = kind
         table = family[kind]
@@ -294,4 +294,4 @@ class Draft(Scene):
                       goals=list(self.goals), world=world)
 
 
-__all__ = ["Draft"]
+__all__ = ["RecipeCommand"]
