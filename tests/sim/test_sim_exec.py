@@ -6,7 +6,7 @@ import pytest
 from voiceplan.plans.schema import Action, Plan, actions
 from voiceplan.sim.compile import compile_world
 from voiceplan.sim.executor import execute
-from voiceplan.sim.goals import check_goals
+from voiceplan.sim.goal_check import check_goals
 from voiceplan.sim.refs import WorldError
 from voiceplan.sim.executor import Executor
 from voiceplan.world import goals as g

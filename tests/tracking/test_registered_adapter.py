@@ -8,7 +8,7 @@ import torch
 from mlflow.tracking import MlflowClient
 from safetensors.torch import save_file
 
-from voiceplan.tracking.models import find_version, register_adapter, registered_name, tag_evaluation, weights_digest
+from voiceplan.tracking.registry import find_version, register_adapter, registered_name, tag_evaluation, weights_digest
 
 
 @pytest.fixture

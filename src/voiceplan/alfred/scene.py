@@ -23,7 +23,7 @@ import math
 from dataclasses import dataclass, field
 
 from voiceplan.alfred.facts import AlfredFacts, facts, name_of
-from voiceplan.alfred.goals import ROBOT, alfred_goals
+from voiceplan.alfred.task_goals import ROBOT, alfred_goals
 from voiceplan.alfred.layouts import Receptacle, SceneLayout
 from voiceplan.alfred.trajectory import Ref, Step, Trajectory, Xyz
 from voiceplan.plans.schema import Action, Plan

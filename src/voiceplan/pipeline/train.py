@@ -44,7 +44,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         outcome, summary = result.outcome, result.summary
         _write_outputs(cfg, out_dir, reports, summary, outcome.curve, outcome.losses, adapter=outcome.best_adapter)
         if outcome.trainable_params:     # trained in this process (not a finished run republished)
-            from voiceplan.tracking.models import register_adapter, registered_name
+            from voiceplan.tracking.registry import register_adapter, registered_name
 
             register_adapter(out_dir, summary, name=registered_name(str(cfg.model.name)))
         run_log.metrics_from({k: v for k, v in summary.items() if k not in ("data", "code_accepted")})

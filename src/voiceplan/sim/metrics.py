@@ -19,7 +19,7 @@ from voiceplan.datasets.example import Example
 from voiceplan.metric_table import NAMES
 from voiceplan.plans.parse import PlanError, PlanLike, parse_plan
 from voiceplan.sim.executor import Executor, default_executor
-from voiceplan.sim.goals import GoalResult, check_goals
+from voiceplan.sim.goal_check import GoalResult, check_goals
 from voiceplan.sim.refs import WorldError
 
 @dataclass

@@ -83,8 +83,8 @@ def register_shipped_adapter(root: Path | None = None, uri: str | None = None) -
     import mlflow
     from omegaconf import OmegaConf
 
-    from voiceplan.tracking.models import WEIGHTS, find_version, register_adapter, registered_name, tag_evaluation
-    from voiceplan.tracking.models import weights_digest
+    from voiceplan.tracking.registry import WEIGHTS, find_version, register_adapter, registered_name, tag_evaluation
+    from voiceplan.tracking.registry import weights_digest
 
     root = root or project_root()
     params = OmegaConf.load(root / "params.yaml")
