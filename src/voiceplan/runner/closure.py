@@ -14,7 +14,6 @@ must be declared in `dynamic`, or `closure` refuses, so no loaded code goes unco
 from __future__ import annotations
 
 import ast
-import hashlib
 import re
 from collections.abc import Callable, Iterable, Mapping
 from pathlib import Path
@@ -121,16 +120,3 @@ def closure_files(roots: Iterable[str], dynamic: Mapping[str, Iterable[str]] | N
                      if (path.parent / name).is_file())
     files.discard(root / PACKAGE / "__init__.py")
     return files
-
-
-def code_digests(files: Iterable[Path], root: Path | None = None) -> dict[str, str]:
-    """sha256 of each file, keyed by its path relative to the package's parent (`voiceplan/training/loss.py`)."""
-    root = root or package_dir().parent
-    return {p.relative_to(root).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
-            for p in sorted(files)}
-
-
-def combined_digest(digests: Mapping[str, str]) -> str:
-    """One short hash of a {path: sha256} map (order-free)."""
-    text = "".join(f"{path}\0{digest}\n" for path, digest in sorted(digests.items()))
-    return hashlib.sha256(text.encode()).hexdigest()[:16]

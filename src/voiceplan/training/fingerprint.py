@@ -11,7 +11,8 @@ The work directory of a run (`train.work_dir`) and a committed resume pack carry
 
 The code is the import closure of the training entry point (voiceplan.training.run: data, prompt, model,
 loss, batching, the dev planning and scoring that pick the kept checkpoint), read from the source by
-voiceplan.runner.closure; the stage's output writing, MLflow logging and figures are not in it.
+voiceplan.runner.closure (the reader the dvc.yaml deps test uses too) and hashed here (`code_digests`,
+`combined_digest`); the stage's output writing, MLflow logging and figures are not in it.
 
 Settings that change only where or how fast a run goes are left out of the stamp, so a run resumes on
 another machine, with another thread count or a larger dev-decoding batch.
@@ -19,12 +20,13 @@ another machine, with another thread count or a larger dev-decoding batch.
 from __future__ import annotations
 
 import dataclasses
+import hashlib
 import json
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from pathlib import Path
 from typing import Any
 
-from voiceplan.runner.closure import closure_files, code_digests, combined_digest
+from voiceplan.runner.closure import closure_files, package_dir
 
 FINGERPRINT_FILE = "fingerprint.json"
 TRAINING_ENTRY = "voiceplan.training.run"
@@ -48,9 +50,20 @@ def training_settings(train: Mapping[str, Any], model: Mapping[str, Any], prompt
 
 def settings_digest(settings: Mapping[str, Any]) -> str:
     """A stable hash of the settings (JSON, keys sorted)."""
-    import hashlib
-
     return hashlib.sha256(json.dumps(settings, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+def code_digests(files: Iterable[Path], root: Path | None = None) -> dict[str, str]:
+    """sha256 of each file, keyed by its path relative to the package's parent (`voiceplan/training/loss.py`)."""
+    root = root or package_dir().parent
+    return {p.relative_to(root).as_posix(): hashlib.sha256(p.read_bytes()).hexdigest()
+            for p in sorted(files)}
+
+
+def combined_digest(digests: Mapping[str, str]) -> str:
+    """One short hash of a {path: sha256} map (order-free)."""
+    text = "".join(f"{path}\0{digest}\n" for path, digest in sorted(digests.items()))
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
 def training_code(root: Path | None = None) -> dict[str, str]:
