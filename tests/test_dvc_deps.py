@@ -53,11 +53,12 @@ def script_imports(script: Path) -> set[str]:
 def dynamic_imports() -> dict[str, set[str]]:
     """Modules loaded with importlib from registries grimp cannot read: importer -> what it loads."""
     from voiceplan.cli import SUBCOMMAND_MODULES
+    from voiceplan.commands.registry import FAMILY_MODULES
     from voiceplan.planners.registry import PLANNERS
 
     return {
         "voiceplan.planners.registry": {spec.split(":")[0] for spec in PLANNERS.values()},
-        "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in ("gpsr", "egpsr", "gpsr2024")},
+        "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in FAMILY_MODULES},
         "voiceplan.cli": set(SUBCOMMAND_MODULES),
     }
 

@@ -34,6 +34,8 @@ class TaskContext:
 
 TaskFn = Callable[[TaskContext], Sample]
 REGISTRY: dict[str, dict[str, TaskFn]] = {}
+# the family modules (voiceplan.commands.<name>), loaded by name: importing one registers its task kinds
+FAMILY_MODULES: tuple[str, ...] = ("gpsr", "egpsr", "gpsr2024")
 
 
 def task(family: str, kind: str) -> Callable[[TaskFn], TaskFn]:
@@ -60,7 +62,7 @@ def _load_families() -> None:
     # Importing a family module registers its tasks.
     import importlib
 
-    for module in ("gpsr", "egpsr", "gpsr2024"):
+    for module in FAMILY_MODULES:
         try:
             importlib.import_module(f"voiceplan.commands.{module}")
         except ModuleNotFoundError as exc:
