@@ -126,3 +126,19 @@ def test_ui_prints_the_evaluation_runs_table(tmp_path, monkeypatch):
 
     exp = mlflow.get_experiment_by_name("voiceplan/evaluation")
     assert list(urls.values())[0] == f"http://127.0.0.1:5000/#/experiments/{exp.experiment_id}/runs"
+
+
+def test_ui_serves_with_a_path_lacking_the_venv(tmp_path):
+    """`python -m voiceplan.tracking.ui` outside `make` (PATH without the venv's `mlflow` script) starts the UI
+    with its own interpreter's MLflow: it answers /health on a free port, then is stopped."""
+    from voiceplan.tracking.screenshot import free_port, serving
+    from voiceplan.tracking.ui import ui_command
+
+    assert ui_command("sqlite:///x.db", "127.0.0.1", 5000)[:3] == [sys.executable, "-m", "mlflow"]
+    port = free_port()
+    src = str(Path(__file__).resolve().parents[2] / "src")
+    env = {**os.environ, "PATH": "/usr/bin:/bin", "PYTHONPATH": src,
+           "MLFLOW_TRACKING_URI": f"sqlite:///{tmp_path / 'mlflow.db'}"}
+    with serving([sys.executable, "-m", "voiceplan.tracking.ui", "--host", "127.0.0.1", "--port", str(port)],
+                 port, timeout_s=90, env=env) as base:
+        assert base == f"http://127.0.0.1:{port}"

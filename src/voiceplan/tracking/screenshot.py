@@ -13,7 +13,7 @@ import subprocess
 import sys
 import time
 import urllib.request
-from collections.abc import Iterator, Sequence
+from collections.abc import Iterator, Mapping, Sequence
 from contextlib import contextmanager
 from pathlib import Path
 
@@ -40,9 +40,18 @@ def free_port() -> int:
 def mlflow_server(uri: str, port: int | None = None, timeout_s: float = 40.0) -> Iterator[str]:
     """`mlflow server` on a loopback port against `uri`; yields its base URL and stops it afterwards."""
     port = port or free_port()
-    proc = subprocess.Popen([sys.executable, "-m", "mlflow", "server", "--backend-store-uri", uri, "--host",
-                             "127.0.0.1", "--port", str(port), "--workers", "1"],
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    with serving([sys.executable, "-m", "mlflow", "server", "--backend-store-uri", uri, "--host", "127.0.0.1",
+                  "--port", str(port), "--workers", "1"], port, timeout_s) as base:
+        yield base
+
+
+@contextmanager
+def serving(command: Sequence[str], port: int, timeout_s: float = 40.0,
+            env: Mapping[str, str] | None = None) -> Iterator[str]:
+    """Run `command`, an MLflow server on the loopback `port`; yields its base URL once it answers /health
+    (a RuntimeError with its stderr if it exits first or is silent past `timeout_s`), stops it afterwards."""
+    proc = subprocess.Popen(list(command), stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True,
+                            env=None if env is None else dict(env))
     base = f"http://127.0.0.1:{port}"
     try:
         deadline = time.monotonic() + timeout_s

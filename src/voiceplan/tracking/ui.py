@@ -28,6 +28,13 @@ def experiment_urls(uri: str | None = None, host: str = "127.0.0.1", port: int =
     return urls
 
 
+def ui_command(uri: str, host: str, port: int) -> list[str]:
+    """The MLflow UI as a module of this interpreter (`python -m mlflow ui`), never the `mlflow` script found on
+    PATH: run outside `make`, PATH may lack the venv's scripts, while the interpreter always has its packages."""
+    return [sys.executable, "-m", "mlflow", "ui", "--backend-store-uri", uri, "--host", host, "--port", str(port),
+            "--workers", "1"]
+
+
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--host", default="127.0.0.1")
@@ -42,8 +49,8 @@ def main(argv: list[str] | None = None) -> None:
         print(f"  {name}: {url}")
     sys.stdout.flush()
     if not args.print_only:
-        os.execvp("mlflow", ["mlflow", "ui", "--backend-store-uri", uri, "--host", args.host,
-                             "--port", str(args.port), "--workers", "1"])
+        command = ui_command(uri, args.host, args.port)
+        os.execv(command[0], command)
 
 
 if __name__ == "__main__":
