@@ -74,7 +74,6 @@ stages:
       - src/voiceplan/arenas
       - src/voiceplan/commands/__init__.py
       - src/voiceplan/commands/builder.py
-      - src/voiceplan/commands/draft.py
       - src/voiceplan/commands/egpsr.py
       - src/voiceplan/commands/followups.py
       - src/voiceplan/commands/generate.py
@@ -84,6 +83,7 @@ stages:
       - src/voiceplan/commands/objects.py
       - src/voiceplan/commands/people.py
       - src/voiceplan/commands/places.py
+      - src/voiceplan/commands/recipe_command.py
       - src/voiceplan/commands/recipes.py
       - src/voiceplan/commands/registry.py
       - src/voiceplan/commands/scene.py
@@ -181,6 +181,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/check_ground_truth.py
@@ -194,7 +195,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -220,7 +221,6 @@ stages:
       - src/voiceplan/arenas
       - src/voiceplan/commands/__init__.py
       - src/voiceplan/commands/builder.py
-      - src/voiceplan/commands/draft.py
       - src/voiceplan/commands/egpsr.py
       - src/voiceplan/commands/followups.py
       - src/voiceplan/commands/generate.py
@@ -230,6 +230,7 @@ stages:
       - src/voiceplan/commands/objects.py
       - src/voiceplan/commands/people.py
       - src/voiceplan/commands/places.py
+      - src/voiceplan/commands/recipe_command.py
       - src/voiceplan/commands/recipes.py
       - src/voiceplan/commands/registry.py
       - src/voiceplan/commands/scene.py
@@ -369,6 +370,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -387,7 +389,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -428,6 +430,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -446,7 +449,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -488,6 +491,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -506,7 +510,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -547,6 +551,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -565,7 +570,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -636,6 +641,7 @@ stages:
       - src/voiceplan/llm/models.py
       - src/voiceplan/llm/numerics.py
       - src/voiceplan/llm/prompt.py
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/train.py
@@ -659,7 +665,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -667,7 +673,7 @@ stages:
       - src/voiceplan/sim/vocabulary.yaml
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
-      - src/voiceplan/tracking/models.py
+      - src/voiceplan/tracking/registry.py
       - src/voiceplan/training/__init__.py
       - src/voiceplan/training/batching.py
       - src/voiceplan/training/callback.py
@@ -734,6 +740,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -754,7 +761,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -810,6 +817,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -830,7 +838,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -886,6 +894,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -906,7 +915,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -959,6 +968,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -979,7 +989,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -1034,6 +1044,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -1054,7 +1065,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -1109,6 +1120,7 @@ stages:
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/evaluate.py
@@ -1129,7 +1141,7 @@ stages:
       - src/voiceplan/sim/executor.py
       - src/voiceplan/sim/field_rules.py
       - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goals.py
+      - src/voiceplan/sim/goal_check.py
       - src/voiceplan/sim/metrics.py
       - src/voiceplan/sim/net.py
       - src/voiceplan/sim/refs.py
@@ -1167,6 +1179,7 @@ stages:
     deps:
       - stages/report.py
       - src/voiceplan/io.py
+      - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/report.py

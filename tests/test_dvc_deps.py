@@ -64,12 +64,13 @@ def dynamic_imports(planner: str | None = None) -> dict[str, set[str]]:
     """Modules loaded with importlib from registries grimp cannot read: importer -> what it loads. With
     `planner`, the planner registry loads only that family: what an evaluation point of it runs."""
     from voiceplan.cli import SUBCOMMAND_MODULES
+    from voiceplan.commands.registry import FAMILY_MODULES
     from voiceplan.planners.registry import planner_entry, planner_names
 
     families = [planner] if planner else planner_names()
     return {
         "voiceplan.planners.registry": {planner_entry(name).module for name in families},
-        "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in ("gpsr", "egpsr", "gpsr2024")},
+        "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in FAMILY_MODULES},
         "voiceplan.cli": set(SUBCOMMAND_MODULES),
     }
 

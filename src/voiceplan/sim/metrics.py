@@ -11,19 +11,16 @@ any other plan scores 0 everywhere.
 from __future__ import annotations
 
 from collections import defaultdict
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable
 from dataclasses import asdict, dataclass, field
 from typing import Any
 
-from tqdm import tqdm
-
 from voiceplan.datasets.example import Example
+from voiceplan.metric_table import NAMES
 from voiceplan.plans.parse import PlanError, PlanLike, parse_plan
 from voiceplan.sim.executor import Executor, default_executor
-from voiceplan.sim.goals import GoalResult, check_goals
+from voiceplan.sim.goal_check import GoalResult, check_goals
 from voiceplan.sim.refs import WorldError
-
-METRICS: tuple[str, ...] = ("action_success", "ec", "sr", "gc", "empty", "invalid", "sr_or_empty")
 
 @dataclass
 class Score:
@@ -98,19 +95,10 @@ def score(plan_like: PlanLike, example: Example, executor: Executor | None = Non
                  goals_met=met, goals_total=total, failed_goals=[r.describe() for r in results if not r.met])
 
 
-def evaluate(pairs: Iterable[tuple[PlanLike, Example]], executor: Executor | None = None,
-             progress: bool = True) -> list[Score]:
-    """Score (plan, example) pairs, with a progress bar."""
-    ex = executor or default_executor()
-    total = len(pairs) if isinstance(pairs, Sequence) else None
-    return [score(plan, example, ex) for plan, example in tqdm(pairs, total=total, desc="simulate", unit="plan",
-                                                                  disable=not progress)]
-
-
 def _summary(scores: list[Score]) -> dict[str, Any]:
     n = len(scores)
     out: dict[str, Any] = {"n": n}
-    for m in METRICS:
+    for m in NAMES:
         out[m] = round(sum(float(getattr(s, m)) for s in scores) / n, 6) if n else 0.0
     out["n_invalid"] = sum(s.invalid for s in scores)
     out["n_empty"] = sum(s.empty for s in scores)

@@ -41,18 +41,21 @@ def adapter_dir(cfg: Any, adaptation: Any, model_name: str) -> Path | None:
 
 def load_planning_model(cfg: Any, adaptation: Any, *, model: str | Path | None = None,
                         adapter: str | Path | None = None, dtype: str | None = None,
-                        threads: int | None = None) -> LoadedModel:
+                        threads: int | None = None, untrained_ok: bool = False) -> LoadedModel:
     """The pipeline's model (`cfg.model`, or a prepared checkpoint folder `model`) with, for a LoRA
     adaptation, its adapter (`adapter`, default `adapter_dir`), in the configured number format and thread
     count (`decoding.dtype`, `decoding.threads`; `dtype` and `threads` override them). Anything missing or
-    unloadable raises ModelUnavailable, one line naming the stage that makes it."""
+    unloadable raises ModelUnavailable, one line naming the stage that makes it; with `untrained_ok` an adapter
+    not trained yet means the base model (the benchmark: its times need a model, not a trained one)."""
     model_cfg = plain(cfg.model)
     if model is not None:
         model_cfg = {"name": Path(model).name, "source": str(model), "load_in_4bit": False}
     if adapter is None:
         adapter = adapter_dir(cfg, adaptation, str(model_cfg["name"]))
         if adapter is not None and not (adapter / "adapter_config.json").exists():
-            raise ModelUnavailable(f"no trained adapter in {adapter}: run `dvc repro train` first")
+            if not untrained_ok:
+                raise ModelUnavailable(f"no trained adapter in {adapter}: run `dvc repro train` first")
+            adapter = None
     use_threads(threads if threads is not None else OmegaConf.select(cfg, "decoding.threads"))
     return load_or_explain(model_cfg, adapter, str(dtype or OmegaConf.select(cfg, "decoding.dtype") or "auto"))
 

@@ -1,4 +1,4 @@
-"""Planner speed (`make bench` -> reports/bench/planner.json, grammar.json), all measured in one process on
+"""Planner speed (`make bench` -> reports/bench/planner.json), all measured in one process on
 the same commands and adapter: the naive baseline (one command at a time, plain `model.generate`, fp32 and
 again in the planner's number format) against the batched planner (bf16 where the CPU has it, shared prefix
 cached) without GCD and with GCD at batch sizes 8/16/32/64, the same batch without the prefix cache, and the
@@ -7,7 +7,6 @@ prompt-lookup drafts, and with the robot's decoding, conf/decoding/robot.yaml: t
 as a guess). It also records
 how many output lines change on a rerun with a fresh planner (must be 0: decoding is deterministic) and
 between batch sizes (different shapes round differently in bf16), and how often batched and naive agree.
-`grammar` compares the constrained-decoding backends.
 """
 from __future__ import annotations
 
@@ -129,11 +128,11 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     from omegaconf import OmegaConf
 
     from voiceplan.arenas.model import load_arena
-    from voiceplan.llm.models import ModelUnavailable, load_model
-    from voiceplan.llm.fewshot import fewshot_k
-    from voiceplan.llm.numerics import choose_dtype
     from voiceplan.config import option_values, pipeline_config
-    from voiceplan.planners.llm.factory import use_threads
+    from voiceplan.llm.fewshot import fewshot_k
+    from voiceplan.llm.models import ModelUnavailable
+    from voiceplan.llm.numerics import choose_dtype
+    from voiceplan.planners.llm.factory import adapter_dir, load_planning_model
     from voiceplan.planners.llm.spec import LLMPlannerSpec
     from voiceplan.planners.registry import draft_planner
 
@@ -142,10 +141,9 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
         return {"skipped": f"no {split} commands under {data_dir}: run `make repro` first"}
     cfg = cfg if cfg is not None else pipeline_config()
     model_cfg = OmegaConf.to_container(cfg.model, resolve=True)
-    adapter = OmegaConf.select(cfg, "train.out_dir")
-    adapter = adapter if adapter and (Path(adapter) / "adapter_config.json").is_file() else None
+    adapter = adapter_dir(cfg, cfg.adaptation, str(model_cfg["name"]))
+    adapter = adapter if adapter is not None and (adapter / "adapter_config.json").is_file() else None
     decoding = OmegaConf.to_container(cfg.decoding, resolve=True)
-    use_threads(decoding.get("threads"))
     arena = load_arena(cfg.arenas[cfg.data.commands.splits[split].arena])
     items = [(e.hypotheses or [e.command], e.map) for e in examples]
     base = LLMPlannerSpec.from_cfg(cfg)   # the pipeline's planner; each path below changes only what it names
@@ -155,10 +153,10 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     choice = choose_dtype(str(decoding["dtype"]))
     compute = str(choice.dtype).removeprefix("torch.")
     try:
-        fp32 = load_model(model_cfg, adapter=adapter, dtype="fp32")
+        fp32 = load_planning_model(cfg, cfg.adaptation, dtype="fp32", untrained_ok=True)
     except ModelUnavailable as exc:
         return {"skipped": str(exc)}
-    result: dict[str, Any] = {"model": model_cfg["name"], "adapter": adapter or "none (untrained base model)",
+    result: dict[str, Any] = {"model": model_cfg["name"], "adapter": str(adapter) if adapter else "none (untrained base model)",
                               "adaptation": str(OmegaConf.select(cfg, "adaptation.name")),
                               "retrieved_examples": fewshot_k(base.fewshot) if base.fewshot else 0,
                               "split": split, "threads": torch.get_num_threads(), "compute_dtype": compute,
@@ -172,7 +170,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     _say(f"batched {size}, no GCD, fp32")
     plain_fp32_records, result["batched_fp32"] = _batched(planner(fp32, gcd=False, batch_size=size), items)
     del fp32, naive_planner
-    loaded = load_model(model_cfg, adapter=adapter, dtype=compute)
+    loaded = load_planning_model(cfg, cfg.adaptation, dtype=compute, untrained_ok=True)
     if compute != "float32":
         # the same generate in the planner's number format: what batching alone changes (agreement below)
         _say(f"naive {compute}, one at a time")
@@ -245,64 +243,3 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
                        for name, recs in (("naive", naive_records), ("batched_gcd", gcd_records))}
     result["peak_rss_mb"] = _rss_mb()
     return result
-
-
-def bench_grammar(backends: tuple[str, ...] = ("llguidance", "outlines_core"), steps: int = 48,
-                  batch: int = 8, cfg: Any = None) -> dict[str, Any]:
-    """Grammar build time and masking cost per token for each backend on the robocup2024 grammar (with the
-    pipeline's tokenizer): the measurement behind the backend choice. outlines_core compiles the schema
-    to one regex/automaton; its `maxItems` blows the automaton up, so it is measured without that bound."""
-    from omegaconf import OmegaConf
-
-    from voiceplan.arenas.model import load_arena
-    from voiceplan.llm.grammar import Grammar, outlines_processor, plan_schema
-    from voiceplan.llm.models import ModelUnavailable, load_model
-
-    from voiceplan.config import pipeline_config
-
-    cfg = cfg if cfg is not None else pipeline_config()
-    try:
-        loaded = load_model(OmegaConf.to_container(cfg.model, resolve=True), dtype="fp32")
-    except ModelUnavailable as exc:
-        return {"skipped": str(exc)}
-    arena = load_arena("robocup2024")
-    options = OmegaConf.to_container(cfg.decoding.grammar, resolve=True)
-    vocab = len(loaded.tokenizer)
-    out: dict[str, Any] = {"arena": arena.name, "batch": batch, "steps": steps}
-    for backend in backends:
-        opts = {**options, "max_actions": None} if backend == "outlines_core" else options
-        schema = plan_schema(arena, opts)
-        start = time.perf_counter()
-        if backend == "llguidance":
-            grammar = Grammar(schema, loaded.model, loaded.tokenizer)
-        else:
-            processor = outlines_processor(schema, loaded.model, loaded.tokenizer, backend)
-        build = time.perf_counter() - start
-        torch.manual_seed(0)
-        spent, tokens = 0.0, 0
-        if backend == "llguidance":
-            constraint = grammar.start(batch)
-            rows = list(range(batch))
-            for _ in range(steps):
-                logits = torch.randn(len(rows), vocab)
-                t = time.perf_counter()
-                constraint.mask(logits, rows)
-                chosen = logits.argmax(-1).tolist()
-                rows = [r for r, tok in zip(rows, chosen) if constraint.consume(r, tok)]
-                spent += time.perf_counter() - t
-                tokens += len(chosen)
-                if not rows:
-                    break
-        else:
-            processor.reset()
-            ids = torch.zeros((batch, 0), dtype=torch.long)
-            for _ in range(steps):
-                logits = torch.randn(batch, vocab)
-                t = time.perf_counter()
-                logits = processor(ids, logits)
-                spent += time.perf_counter() - t
-                ids = torch.cat([ids, logits.argmax(-1)[:, None]], dim=1)
-                tokens += batch
-        out[backend] = {"build_s": round(build, 2), "ms_per_token": round(1000 * spent / max(1, tokens), 3),
-                        "schema": "no maxItems" if backend == "outlines_core" else "full"}
-    return out
