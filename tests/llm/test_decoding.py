@@ -6,6 +6,7 @@ import pytest
 import torch
 
 from voiceplan.llm.decoding import Decoder, common_prefix
+from voiceplan.llm.drafting import DraftingDecoder
 from voiceplan.llm.grammar import grammar_for
 from voiceplan.planners.llm.planner import shared_prompt_prefix, stop_ids
 from voiceplan.llm.prompt import render_prompt
@@ -29,7 +30,8 @@ def prompts(tiny, paper_prompt, arena_map):
 
 
 def decoder(tiny, **kw) -> Decoder:
-    return Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=16, **kw)
+    cls = DraftingDecoder if "draft_tokens" in kw else Decoder
+    return cls(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=16, **kw)
 
 
 @pytest.mark.parametrize("gcd", [False, True])
@@ -91,8 +93,8 @@ def test_drafts_change_no_token(tiny, arena, prompts, gcd):
     for budget in (16, 40):
         plain = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=budget,
                         fast_forward=True)
-        drafting = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=budget,
-                           fast_forward=True, draft_tokens=6)
+        drafting = DraftingDecoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer),
+                                   max_new_tokens=budget, fast_forward=True, draft_tokens=6)
         for p in prompts:
             want, got = plain.generate([p], grammar)[0], drafting.generate([p], grammar)[0]
             assert (got.token_ids, got.stopped, got.text) == (want.token_ids, want.stopped, want.text)
@@ -107,8 +109,8 @@ def test_a_hinted_answer_changes_no_token(tiny, arena, prompts, gcd):
     grammar = grammar_for(arena, tiny.model, tiny.tokenizer) if gcd else None
     plain = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=96,
                     fast_forward=True)
-    hinted = Decoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=96,
-                     fast_forward=True, draft_tokens=6)
+    hinted = DraftingDecoder(tiny.model, tiny.tokenizer, stop_ids=stop_ids(tiny.tokenizer), max_new_tokens=96,
+                             fast_forward=True, draft_tokens=6)
     answers = [plain.generate([p], grammar)[0] for p in prompts]
     assert any(a.stopped for a in answers) or not gcd
     for k, (p, want) in enumerate(zip(prompts, answers)):
@@ -161,3 +163,26 @@ def test_growing_cache_holds_what_concatenation_holds():
         assert torch.equal(plain.layers[0].values, grown.layers[0].values), what
         assert plain.get_seq_length() == grown.get_seq_length()
     assert type(grown.layers[0]).__name__ == "GrowingLayer"
+
+
+def test_a_plain_decoder_refuses_to_draft(tiny, paper_prompt):
+    """Drafting lives in voiceplan.llm.drafting (training never runs it): a planner asked to draft on the
+    plain decoder says so instead of silently decoding without drafts."""
+    from voiceplan.planners.llm.planner import LLMPlanner
+
+    with pytest.raises(ValueError, match="drafting decoder"):
+        LLMPlanner(None, loaded=tiny, gcd=False, prompt_cfg=paper_prompt, draft_tokens=6)
+    planner = LLMPlanner(None, loaded=tiny, gcd=False, prompt_cfg=paper_prompt, draft_tokens=6,
+                         decoder_class=DraftingDecoder)
+    assert planner.decoder.lookahead() == 6 and Decoder(tiny.model, tiny.tokenizer, frozenset()).lookahead() == 0
+
+
+def test_training_code_leaves_the_drafting_out():
+    """The code that trains (the train stage's stamp) holds the batched decoder, not the robot's drafting."""
+    from voiceplan.runner.closure import closure
+    from voiceplan.training.fingerprint import TRAINING_ENTRY
+
+    modules = closure([TRAINING_ENTRY])
+    assert "voiceplan.llm.decoding" in modules
+    assert not modules & {"voiceplan.llm.drafting", "voiceplan.planners.llm.factory", "voiceplan.planners.rule",
+                          "voiceplan.bench"}

@@ -132,7 +132,7 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     from voiceplan.llm.fewshot import fewshot_k
     from voiceplan.llm.models import ModelUnavailable
     from voiceplan.llm.numerics import choose_dtype
-    from voiceplan.planners.llm.factory import adapter_dir, load_planning_model
+    from voiceplan.planners.llm.factory import adapter_dir, decoder_class, load_planning_model
     from voiceplan.planners.llm.spec import LLMPlannerSpec
     from voiceplan.planners.registry import draft_planner
 
@@ -149,7 +149,8 @@ def bench_planner(data_dir: Path, n: int = 64, split: str = "gpsr2024_unseen", c
     base = LLMPlannerSpec.from_cfg(cfg)   # the pipeline's planner; each path below changes only what it names
 
     def planner(loaded: Any, drafter: Any = None, **changes: Any) -> Any:
-        return dataclasses.replace(base, **{"fast_forward": False, **changes}).build(arena, loaded, drafter)
+        spec = dataclasses.replace(base, **{"fast_forward": False, **changes})
+        return spec.build(arena, loaded, drafter, decoder_class(spec))
     choice = choose_dtype(str(decoding["dtype"]))
     compute = str(choice.dtype).removeprefix("torch.")
     try:

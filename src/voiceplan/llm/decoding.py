@@ -8,19 +8,9 @@ exactly the positions it would see alone. Decoding is greedy, stops a row at the
 template's end-of-turn / eos) and the batch when every row has stopped. A grammar (one llguidance matcher per
 row, voiceplan.llm.grammar) masks the logits before the argmax.
 
-A lone row (the robot's path: batch 1) can go faster two ways, both greedy-exact in exact arithmetic:
-`fast_forward` feeds the tokens the grammar forces in the same pass as the token chosen, and `draft_tokens`
-(prompt lookup) also feeds a guess of what follows: the tokens that followed the latest earlier occurrence of
-the last few tokens in the prompt or the plan so far (a plan mostly copies names from the command, the map and
-the retrieved examples' plans). One pass then scores every guessed position; the guesses are kept as long as
-each is the (grammar-masked) argmax of the position before it, and the cache is cut back to the last kept
-token. A pass of a few more tokens costs about what a pass of one does at batch 1 (the weights are read once).
-A lone row may also bring a `hint`: a whole plan guessed by a cheap planner (the rule parser on the robot's
-path, `decoding.draft_plan`), as tokens. Its first tokens (as many as the grammar takes, up to `hint_tokens`)
-go into the prompt's own pass, so a plan the model agrees with is checked there, in one pass with the prompt;
-after a miss the drafts follow the hint again where the plan so far meets it, else prompt lookup. Without a
-hint the prompt's pass carries the tokens the grammar forces at the start. Either way the tokens are the
-model's own choices: a guess only decides how many positions one pass scores.
+A lone row (the robot's path: batch 1) can go faster: `fast_forward` feeds the tokens the grammar forces in
+the same pass as the token chosen; drafting (guesses checked in one pass) is voiceplan.llm.drafting's
+DraftingDecoder, which the robot's path and the benchmark use and training's dev evaluation never runs.
 The KV cache's layers grow into spare room (`growing`) rather than by concatenation.
 """
 from __future__ import annotations
@@ -114,11 +104,6 @@ def growing(cache: Any, room: int) -> Any:
     return cache
 
 
-def _grammar_cut(guess: list[int], constraint: Any) -> list[int]:
-    """A lone row's guessed tokens up to the first one its grammar would refuse (all of them without one)."""
-    return guess[:constraint.valid_prefix(0, guess)] if constraint is not None else guess
-
-
 def common_prefix(rows: Sequence[Sequence[int]]) -> int:
     """Length of the longest token prefix all rows share."""
     if not rows:
@@ -142,9 +127,6 @@ class Decoder:
     max_new_tokens: int = 192
     prefix_cache: bool = True
     fast_forward: bool = False           # feed grammar-forced tokens in one pass (batch 1: the robot's path)
-    draft_tokens: int = 0                # batch 1: tokens guessed by prompt lookup and checked in one pass (0: off)
-    draft_ngram: int = 3                 # the longest tail matched to find the guess (shorter ones after)
-    hint_tokens: int = 96                # batch 1: the most tokens of a hinted plan checked in one pass
     min_prefix: int = 16                 # shorter shared prefixes are not worth a cache
     growing_cache: bool = True           # write new positions into spare room instead of concatenating
     _prefixes: "OrderedDict[tuple[int, ...], Any]" = field(default_factory=OrderedDict, repr=False)
@@ -201,7 +183,7 @@ class Decoder:
 
         start = time.perf_counter()
         b = len(prompts)
-        drafting = b == 1 and self.draft_tokens > 0
+        drafting = b == 1 and self.lookahead() > 0
         constraint = grammar.start(b) if grammar is not None else None
         opening = self._opening(hint, constraint) if drafting else []   # checked in the prompt's own pass
         p = self._prefix_length(prompts, shared_prefix)
@@ -225,7 +207,7 @@ class Decoder:
         else:
             cache = DynamicCache(config=self.model.config)
         if self.growing_cache:
-            cache = growing(cache, self.max_new_tokens + self.draft_tokens + 1)
+            cache = growing(cache, self.max_new_tokens + self.lookahead() + 1)
         if drafting:
             logits = self._forward(ids, mask, positions, cache, keep=len(opening) + 1).logits[0].float()
         else:
@@ -288,71 +270,18 @@ class Decoder:
             g.text = self.tokenizer.decode(g.token_ids, skip_special_tokens=True)
         return rows
 
+    # --- a lone row's drafts: voiceplan.llm.drafting.DraftingDecoder ----------------------------------------
+    def lookahead(self) -> int:
+        """How many guessed tokens a lone row's pass may carry (0: this decoder does not draft)."""
+        return 0
+
     def _opening(self, hint: list[int], constraint: Any) -> list[int]:
-        """What the prompt's own pass also checks: the hint's first tokens as far as the grammar takes them,
-        else the tokens the grammar forces at the start."""
-        guess = _grammar_cut(hint[:self.hint_tokens], constraint)
-        return guess or (constraint.forced(0)[:self.hint_tokens] if constraint is not None else [])
+        raise NotImplementedError("drafting is voiceplan.llm.drafting.DraftingDecoder's")
 
     def _decode_drafting(self, prompt: list[int], logits: torch.Tensor, cache: Any, mask: torch.Tensor,
                          last_pos: torch.Tensor, constraint: Any, t: Timings, draft: list[int],
                          hint: list[int]) -> Generation:
-        """Greedy decoding of a lone row with drafts (see the module doc).
-
-        Each pass feeds what is chosen but not yet cached (`pending`: a token and what the grammar forces after
-        it) and then the draft; `logits` holds a row for the position after `pending` and one after each drafted
-        token (the first `logits`: the prompt's pass, which carried `draft`). The same choices as without drafts,
-        and at most `max_new_tokens` of them (as the batch loop)."""
-        dev = self.device
-        generated: list[int] = []
-        choices = 0
-        while True:
-            taken, pending, stopped, made = self._check_draft(logits, draft, constraint, t,
-                                                              self.max_new_tokens - choices)
-            choices += made
-            generated.extend(taken + pending)
-            t.decode_tokens += len(taken) + len(pending) + int(stopped)
-            if len(taken) < len(draft):        # the guesses after the first miss leave the cache
-                cut = len(draft) - len(taken)
-                cache.crop(-cut)
-                mask = mask[:, :mask.shape[1] - cut]
-            last_pos = last_pos + len(taken)
-            if stopped or choices >= self.max_new_tokens:
-                return Generation(generated, "", stopped)
-            draft = self._follow_hint(hint, generated, constraint) or self._draft(prompt + generated, constraint,
-                                                                                  self.draft_tokens)
-            feed = pending + draft
-            step_ids = torch.tensor([feed], device=dev)
-            mask = torch.cat([mask, torch.ones((1, len(feed)), dtype=mask.dtype, device=dev)], dim=1)
-            step_pos = last_pos[:, None] + torch.arange(1, len(feed) + 1, device=dev)
-            last_pos = step_pos[:, -1] - len(draft)
-            logits = self._forward(step_ids, mask, step_pos, cache, keep=len(draft) + 1).logits[0].float()
-            t.decode_steps += 1
-
-    def _check_draft(self, logits: torch.Tensor, draft: list[int], constraint: Any, t: Timings,
-                     budget: int) -> tuple[list[int], list[int], bool, int]:
-        """Walk the positions one pass scored: the drafted tokens the model's own choices confirmed, the first
-        choice (with what the grammar forces after it) that is not in the cache, whether the row stopped, and
-        how many choices were made (at most `budget`)."""
-        taken: list[int] = []
-        made = 0
-        while True:
-            j = len(taken)                     # logits row j follows the first j drafted tokens
-            row_logits = logits[j:j + 1]
-            if constraint is not None:
-                g = time.perf_counter()
-                constraint.mask(row_logits, [0])
-                t.grammar_s += time.perf_counter() - g
-            tok = int(row_logits.argmax(dim=-1))
-            made += 1
-            if tok in self.stop_ids:
-                return taken, [], True, made
-            seq, more = self._choose(constraint, 0, tok, t, self.fast_forward)
-            if not more:                           # the plan is complete: nothing but the end may follow
-                return taken, seq, True, made
-            if made >= budget or draft[j:j + len(seq)] != seq:
-                return taken, seq, False, made
-            taken.extend(seq)
+        raise NotImplementedError("drafting is voiceplan.llm.drafting.DraftingDecoder's")
 
     @staticmethod
     def _choose(constraint: Any, row: int, tok: int, t: Timings, forward_forced: bool) -> tuple[list[int], bool]:
@@ -370,36 +299,6 @@ class Decoder:
             tokens.extend(forced)
         t.grammar_s += time.perf_counter() - g
         return tokens, more
-
-    def _follow_hint(self, hint: list[int], generated: list[int], constraint: Any) -> list[int]:
-        """The hint's continuation where the plan so far meets it: after the hint's occurrence of the plan's
-        last n tokens (n = draft_ngram down to 1) nearest to the plan's own length, up to `hint_tokens`, cut
-        where the grammar would refuse it; [] when the plan has left the hint."""
-        if not hint or not generated:
-            return []
-        here = len(generated)
-        for n in range(min(self.draft_ngram, here), 0, -1):
-            tail = generated[-n:]
-            ends = [i + n for i in range(len(hint) - n) if hint[i:i + n] == tail]
-            if ends:
-                end = min(ends, key=lambda e: (abs(e - here), e))
-                return _grammar_cut(hint[end:end + self.hint_tokens], constraint)
-        return []
-
-    def _draft(self, context: list[int], constraint: Any, limit: int) -> list[int]:
-        """Prompt lookup: the tokens after the latest earlier occurrence of the context's last n tokens
-        (n = draft_ngram down to 1), cut where the grammar would refuse them."""
-        if limit <= 0:
-            return []
-        for n in range(min(self.draft_ngram, len(context) - 1), 0, -1):
-            tail = context[-n:]
-            for start in range(len(context) - n - 1, -1, -1):
-                if context[start:start + n] == tail:
-                    guess = _grammar_cut(context[start + n:start + n + limit], constraint)
-                    if guess:
-                        return guess
-                    break
-        return []
 
     def _prefix_length(self, prompts: Sequence[Sequence[int]], shared_prefix: Sequence[int] | None) -> int:
         if not self.prefix_cache:

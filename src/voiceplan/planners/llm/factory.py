@@ -16,11 +16,19 @@ from omegaconf import OmegaConf
 from voiceplan.arenas.model import Arena
 from voiceplan.config import conf_group, pipeline_config, plain
 from voiceplan.limits import Limits
+from voiceplan.llm.decoding import Decoder
+from voiceplan.llm.drafting import DraftingDecoder
 from voiceplan.llm.loading import load_or_explain
 from voiceplan.llm.models import LoadedModel, ModelUnavailable
 from voiceplan.planners.base import Planner
 from voiceplan.planners.llm.planner import LLMPlanner
 from voiceplan.planners.llm.spec import LLMPlannerSpec
+
+
+def decoder_class(spec: LLMPlannerSpec) -> type[Decoder]:
+    """The decoder a spec plans with: the drafting one (a lone row's guesses, the robot's path) where it
+    drafts, else the plain batched one."""
+    return DraftingDecoder if spec.draft_tokens > 0 else Decoder
 
 
 def use_threads(threads: int | None) -> None:
@@ -81,4 +89,4 @@ def llm_planner(arena: Arena | None, *, cfg: Any = None, model: str | Path | Non
         spec = dataclasses.replace(spec, limits=limits)
     loaded = load_planning_model(cfg, adapt, model=model, adapter=adapter, dtype=decoding.get("dtype"),
                                  threads=decoding.get("threads"))
-    return spec.build(arena, loaded, drafter)
+    return spec.build(arena, loaded, drafter, decoder_class(spec))

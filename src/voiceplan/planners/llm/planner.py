@@ -38,7 +38,8 @@ class LLMPlanner:
                  max_new_tokens: int = 192, batch_size: int = 16, prefix_cache: bool = True,
                  fast_forward: bool = False, draft_tokens: int = 0, grammar: Mapping[str, Any] | None = None,
                  retriever: Retriever | None = None, shots: int = 0, limits: Limits | None = None,
-                 drafter: Planner | None = None, draft_plan_tokens: int = 96, dtype: str = "auto") -> None:
+                 drafter: Planner | None = None, draft_plan_tokens: int = 96, dtype: str = "auto",
+                 decoder_class: type[Decoder] = Decoder) -> None:
         self.arena = arena
         self.drafter = drafter   # a cheap planner whose plan is checked as a guess (batch 1 with drafts only)
         self.limits = limits or default_limits()
@@ -49,10 +50,12 @@ class LLMPlanner:
         self.prompt_cfg = dict(prompt_cfg)
         self.batch_size = max(1, int(batch_size))
         tok = loaded.tokenizer
-        self.decoder = Decoder(loaded.model, tok, stop_ids=stop_ids(tok), max_new_tokens=int(max_new_tokens),
-                               prefix_cache=prefix_cache, fast_forward=fast_forward,
-                               draft_tokens=max(0, int(draft_tokens)),
-                               hint_tokens=max(0, int(draft_plan_tokens)))
+        drafting = {"draft_tokens": max(0, int(draft_tokens)), "hint_tokens": max(0, int(draft_plan_tokens))}
+        if drafting["draft_tokens"] and not hasattr(decoder_class, "draft_tokens"):
+            raise ValueError("draft_tokens > 0 needs a drafting decoder (voiceplan.llm.drafting.DraftingDecoder)")
+        self.decoder = decoder_class(loaded.model, tok, stop_ids=stop_ids(tok), max_new_tokens=int(max_new_tokens),
+                                     prefix_cache=prefix_cache, fast_forward=fast_forward,
+                                     **(drafting if hasattr(decoder_class, "draft_tokens") else {}))
         options = dict(grammar or {})
         # the grammar's bounds on free text, applied without GCD too (after parsing): a `say` is what a command
         # can ask, not a speech a transcript dictates
@@ -127,7 +130,7 @@ class LLMPlanner:
         """The drafter's plan for a command as the model would write it (token ids), for a lone row that drafts;
         None without a drafter, without drafts, or when the drafter finds no plan. Only a guess: the decoder
         keeps the model's own choices (voiceplan.llm.decoding)."""
-        if self.drafter is None or self.decoder.draft_tokens <= 0:
+        if self.drafter is None or self.decoder.lookahead() <= 0:
             return None
         hyps = [hypotheses] if isinstance(hypotheses, str) else list(hypotheses)
         try:

@@ -15,6 +15,7 @@ from typing import Any
 from voiceplan.arenas.model import Arena
 from voiceplan.config import plain
 from voiceplan.limits import Limits
+from voiceplan.llm.decoding import Decoder
 from voiceplan.llm.fewshot import fewshot_k, retriever_for
 from voiceplan.llm.models import LoadedModel
 from voiceplan.planners.base import Planner
@@ -62,11 +63,13 @@ class LLMPlannerSpec:
                    train_cfg=plain(cfg.train) if "train" in cfg else None, limits=limits,
                    dtype=str(decoding.get("dtype") or "auto"))
 
-    def build(self, arena: Arena | None, loaded: LoadedModel, drafter: Planner | None = None) -> LLMPlanner:
+    def build(self, arena: Arena | None, loaded: LoadedModel, drafter: Planner | None = None,
+              decoder_class: type[Decoder] = Decoder) -> LLMPlanner:
         """The planner for `arena` (None: ALFRED, each example brings its map) on an already loaded model.
         The retriever (for a `fewshot` block) is built once per process and training file. `drafter`: the
         planner whose plans seed a lone row's drafts (`decoding.draft_plan`, resolved through the registry by
-        the caller), so the LLM's own code does not depend on the rule parser."""
+        the caller), so the LLM's own code does not depend on the rule parser. `decoder_class`: a drafting one
+        (voiceplan.llm.drafting) where the spec drafts, chosen by the factory."""
         retriever = retriever_for(self.fewshot, self.train_cfg or {}) if self.fewshot else None
         return LLMPlanner(arena, loaded=loaded, gcd=self.gcd, prompt_cfg=self.prompt_cfg,
                           max_new_tokens=self.max_new_tokens, batch_size=self.batch_size,
@@ -74,4 +77,4 @@ class LLMPlannerSpec:
                           draft_tokens=self.draft_tokens, draft_plan_tokens=self.draft_plan_tokens,
                           grammar=self.grammar,
                           retriever=retriever, shots=fewshot_k(self.fewshot), limits=self.limits,
-                          drafter=drafter, dtype=self.dtype)
+                          drafter=drafter, dtype=self.dtype, decoder_class=decoder_class)
