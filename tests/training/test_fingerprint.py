@@ -41,7 +41,7 @@ def test_another_runs_leftovers_are_removed(tmp_path):
 def test_the_code_is_the_training_closure(scratch):
     files = training_code(scratch)
     assert {"voiceplan/training/loss.py", "voiceplan/training/run.py", "voiceplan/llm/prompt.py",
-            "voiceplan/planners/llm.py", "voiceplan/sim/executor.py"} <= set(files)
+            "voiceplan/planners/llm/planner.py", "voiceplan/sim/executor.py"} <= set(files)
     # the stage's output writing, tracking, figures, the rule planner and the generators do not train
     assert not {f for f in files if f.startswith(("voiceplan/pipeline/", "voiceplan/tracking/", "voiceplan/commands/",
                                                   "voiceplan/planners/rule/", "voiceplan/reporting/"))}
