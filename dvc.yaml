@@ -298,6 +298,7 @@ stages:
     params:
       - seed
       - noise
+      - limits.max_word_chars
     outs:
       - data/noisy
     metrics:

@@ -1099,12 +1099,14 @@ limits:
   max_chars: 10000
   max_hypotheses: 16
   max_words: 500
+  max_word_chars: 64
   max_reason_chars: 1000
   max_rooms: 64
   max_names_per_room: 512
   max_name_chars: 100
   max_input_chars: 12000
   max_prompt_tokens: 4096
+  max_id_chars: 1000
 seed: 0
 paths:
   data: data

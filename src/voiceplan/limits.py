@@ -19,12 +19,14 @@ class Limits:
     max_chars: int = 10000
     max_hypotheses: int = 16
     max_words: int = 500
+    max_word_chars: int = 64
     max_reason_chars: int = 1000
     max_rooms: int = 64
     max_names_per_room: int = 512
     max_name_chars: int = 100
     max_input_chars: int = 12000
     max_prompt_tokens: int = 4096
+    max_id_chars: int = 1000
 
 
 @lru_cache(maxsize=1)

@@ -220,6 +220,34 @@ def test_bad_input_gives_clear_errors(examples: list[Example]) -> None:
         NoiseModel(sub_weight=-1)
 
 
+def test_a_word_over_the_limit_is_refused_before_any_phonetic_work(examples: list[Example]) -> None:
+    """Issue 35, finding 1: one 4,000-character word ran `noise` for minutes (the neighbour search is about
+    quadratic in a word's length, and no bound applied to a word). Every entry, `noise`'s and stage
+    `inject_noise`'s (noisy_copy, catastrophic_examples), refuses a word over max_word_chars (conf/limits)
+    before the lexicon is even built; so the work per word is bounded and a corpus's is linear in its words."""
+    from voiceplan.limits import default_limits
+
+    bound = default_limits().max_word_chars
+    long_word = "ab" * 150  # old code: 0.1 s and four hypotheses; 4,000 characters: minutes
+    model = NoiseModel(seed=0)
+    bad = examples[0].model_copy(update={"command": f"go to the {long_word} now"})
+    calls = [lambda: model.hypotheses(bad.command, 0.1), lambda: model.corrupt(bad.command, 0.3, random.Random(0)),
+             lambda: model.catastrophic(bad.command, random.Random(0)),
+             lambda: model.noisy_copy([bad, examples[1]], 0.3, progress=False),
+             lambda: model.catastrophic_examples([bad], 1)]
+    for call in calls:
+        with pytest.raises(ValueError, match=f"a word of 300 characters, over the limit of {bound} "
+                                             r"\(max_word_chars in conf/limits\)"):
+            call()
+    assert not model._lexicon  # refused before any phonetic work
+    with pytest.raises(ValueError, match="test/0000"):  # the stage names the example
+        model.noisy_copy([bad], 0.3, progress=False)
+    assert len(set(model.hypotheses("go to the " + "ab" * (bound // 2), 0.5))) == 4  # at the bound: corrupted
+    assert NoiseModel(max_word_chars=5).hypotheses("go to the tower", 0.0) == ["go to the tower"] * 4
+    with pytest.raises(ValueError, match="max_word_chars"):
+        NoiseModel(max_word_chars=0)
+
+
 def test_single_sentence_hypotheses_hit_target_to_nearest_error() -> None:
     text = "bring me the drink from the kitchen"  # 7 words x 4 hypotheses
     for wer in (0.1, 0.3, 0.5):

@@ -49,6 +49,7 @@ from tqdm import tqdm
 from voiceplan.asr.phonetic import FUNCTION_WORDS, Candidate, PhoneticLexicon, default_lexicon
 from voiceplan.asr.wer import normal_word, word_error_rate
 from voiceplan.datasets.example import Example
+from voiceplan.limits import default_limits
 from voiceplan.plans.schema import Plan
 from voiceplan.world.goals import GOALS
 
@@ -79,10 +80,17 @@ class _Utterance:
     word_tokens: tuple[int, ...]
 
     @classmethod
-    def of(cls, text: str) -> _Utterance:
+    def of(cls, text: str, max_word_chars: int | None = None) -> _Utterance:
+        """The utterance of `text`; with `max_word_chars`, a longer word is a ValueError (checked before any
+        phonetic work: the neighbour search costs about the square of a word's length)."""
         if not isinstance(text, str):
             raise ValueError(f"a transcript must be text, got {type(text).__name__}")
         tokens = tuple(text.split())
+        if max_word_chars is not None:
+            longest = max(map(len, tokens), default=0)
+            if longest > max_word_chars:
+                raise ValueError(f"a word of {longest} characters, over the limit of {max_word_chars} "
+                                 "(max_word_chars in conf/limits)")
         word_of: list[int] = []
         ref: list[str] = []
         word_tokens: list[int] = []
@@ -246,6 +254,8 @@ class NoiseModel:
     # False: the first hypothesis is the one with the fewest errors (at WER 0.1 it is almost always
     # clean). True: the first is a 1-best at the target WER on its own, as a real recogniser's is.
     first_at_target: bool = False
+    # the longest word (whitespace token) corrupted: a longer one is a ValueError before any phonetic work
+    max_word_chars: int = field(default_factory=lambda: default_limits().max_word_chars)
     _cum_weights: dict[tuple[str, ...], list[float]] = field(
         default_factory=dict, init=False, repr=False, compare=False, hash=False)
     _lexicon: dict[str, PhoneticLexicon] = field(
@@ -259,6 +269,8 @@ class NoiseModel:
             raise ValueError("n_hypotheses must be >= 1")
         if not 0 <= self.cutoff_share <= 1 or not 0 < self.cutoff_keep < 1:
             raise ValueError("cutoff_share must be in [0, 1] and cutoff_keep in (0, 1)")
+        if self.max_word_chars < 1:
+            raise ValueError("max_word_chars must be >= 1")
 
     @property
     def lexicon(self) -> PhoneticLexicon:
@@ -269,6 +281,11 @@ class NoiseModel:
                 self.vocabulary_size, self.n_neighbours, tuple(self.extra_vocabulary),
                 self.split_penalty, self.split_penalty)
         return lex
+
+    def _utterance(self, text: str) -> _Utterance:
+        """`text` split for editing, its words within `max_word_chars`: every public entry goes through here,
+        so the work per word is bounded and a corpus costs time linear in its words."""
+        return _Utterance.of(text, self.max_word_chars)
 
     def regime(self, wer: float) -> str:
         wer = _check_wer(wer)
@@ -488,7 +505,7 @@ class NoiseModel:
         for key, text in tqdm(list(zip(keys, texts)), desc=f"ASR noise (WER {wer:g})", disable=not progress,
                               unit="cmd", leave=False):
             try:
-                utt = _Utterance.of(text)
+                utt = self._utterance(text)
             except ValueError as exc:
                 raise ValueError(f"transcript {key!r}: {exc}") from None
             occurrence = seen[key] = seen.get(key, -1) + 1
@@ -505,12 +522,12 @@ class NoiseModel:
 
     def corrupt(self, text: str, wer: float, rng: random.Random) -> str:
         """One noisy transcript: edits drawn at rate `wer` per word (no calibration; garbled at >= 1)."""
-        utt = _Utterance.of(text)
+        utt = self._utterance(text)
         return self._group(utt, _check_wer(wer), rng, 1)[0].text
 
     def hypotheses(self, text: str, wer: float, n: int | None = None, seed: int | None = None) -> list[str]:
         """A diverse N-best list of `text`, likeliest first, its WER calibrated to the nearest error."""
-        _Utterance.of(text)  # a clear error for an empty transcript
+        self._utterance(text)  # a clear error for an empty transcript or an over-long word
         n = self.n_hypotheses if n is None else n
         if n < 1:
             raise ValueError("the number of hypotheses must be >= 1")
@@ -540,7 +557,7 @@ class NoiseModel:
         return drafts, {"kind": "cutoff", "kept_words": keep}
 
     def _catastrophic_group(self, text: str, rng: random.Random) -> tuple[list[_Draft], dict[str, Any]]:
-        utt = _Utterance.of(text)
+        utt = self._utterance(text)
         if rng.random() < self.cutoff_share:
             return self._cutoff_group(utt, rng)
         return self._garble_group(utt, 1.0, rng, self.n_hypotheses), {"kind": "garble"}

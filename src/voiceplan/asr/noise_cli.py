@@ -50,7 +50,8 @@ def run(args: argparse.Namespace) -> int:
         text.encode("utf-8")
     except UnicodeEncodeError:
         raise ValueError("the command is not valid UTF-8 text") from None
-    model = NoiseModel(seed=args.seed, n_hypotheses=args.n_hypotheses)
+    # the word bound of conf/limits that stage inject_noise applies too (NoiseModel checks it before any work)
+    model = NoiseModel(seed=args.seed, n_hypotheses=args.n_hypotheses, max_word_chars=default_limits().max_word_chars)
     # A ValueError (e.g. a command of punctuation only) is printed by voiceplan.cli as one line, exit 2.
     if args.catastrophic:
         hyps = model.catastrophic(text, random.Random(args.seed))

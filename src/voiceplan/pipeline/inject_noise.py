@@ -16,7 +16,9 @@ from voiceplan.tracking.mlflow_run import tracked_run
 
 def run(cfg: DictConfig) -> dict[str, Any]:
     spec = cfg.noise
+    # the word bound `voiceplan noise` applies too (conf/limits): a dataset's over-long word is an error naming it
     model = NoiseModel(seed=int(cfg.seed), n_hypotheses=int(spec.n_hypotheses),
+                       max_word_chars=int(cfg.limits.max_word_chars),
                        **OmegaConf.to_container(spec.model, resolve=True))
     metrics: dict[str, Any] = {}
     with tracked_run("inject_noise", {"seed": cfg.seed, "noise": OmegaConf.to_container(spec, resolve=True)},
