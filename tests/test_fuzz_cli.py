@@ -130,6 +130,14 @@ def empty_command(rng: random.Random) -> Case:
     return Case(_j({"id": "empty", **record}), "empty", expect="empty command")
 
 
+def blank_name(rng: random.Random) -> Case:
+    """Issue 35, finding 7: an empty name was refused as "must be a non-empty string, got a string"."""
+    name, said = rng.choice([("", "an empty string"), ("  \t", "a string of only whitespace")])
+    smap = rng.choice([{"rooms": [{"name": name}]}, _surface(name=name), _surface(contains_objects=[name])])
+    return Case(_j({"id": "nm", "command": "bring me a cola", "map": smap}), "nm",
+                expect=f"must be a non-empty string, got {said}")
+
+
 def hostile_lines(rng: random.Random, n: int) -> list[Case]:
     """`n` generated lines over every class of issues 11 and 20 (and a share of ordinary ones)."""
     lim = default_limits()
@@ -187,6 +195,13 @@ def hostile_lines(rng: random.Random, n: int) -> list[Case]:
                      b'[{"name": "d", "distance": NaN}]}]}}', None, False),
         lambda: Case(b'{"id": "big", "command": "go", "n": ' + b"9" * 5000 + b"}", None, False),
         lambda: Case(b'{"id": "crlf", "command": "go to the kitchen"}\r', "crlf"),
+        # issue 35: a form feed or vertical tab alone (Python's strip() took it for blank: no output line),
+        # hypotheses that are not a list (silently replaced by `command`), an id too long to copy back
+        lambda: Case(rng.choice([b"\x0c", b"\x0b", b" \x0c\t"]), None, False),
+        lambda: Case(_j({"id": "hs", "hypotheses": rng.choice(["go to the kitchen", 5, {"h": "go"}]),
+                         "command": "go to the kitchen"}), "hs", False),
+        lambda: Case(_j({"id": "i" * rng.randint(lim.max_id_chars, 200_000), "command": "go"}), None, False),
+        lambda: blank_name(rng),
         # issue 20: malformed and over-limit maps, empty commands
         lambda: hostile_maps(rng),
         lambda: hostile_maps(rng),
@@ -207,6 +222,7 @@ def _check_batch(cases: list[Case], out_text: str, code: int, stderr: str) -> No
         assert rec["id"] == case.id, (number, case.raw[:80], rec)
         if not rec["actions"]:
             assert len(rec["reason"]) <= lim.max_reason_chars, (number, len(rec["reason"]))
+            assert "sys." not in rec["reason"], rec  # no interpreter settings (int_max_str_digits) in a reason
         else:
             assert "reason" not in rec, rec  # a planned line is {"id", "actions"} (+ "note")
         if case.expect is not None:
@@ -234,10 +250,12 @@ def test_every_class_is_generated() -> None:
     """The seeded batches above cover each kind of hostile line at least once."""
     raws = [c.raw for b in range(6) for c in hostile_lines(random.Random(SEED + b), 60)]
     for needle in (b"[[[[[[[[", b"\\ud800", b"\\udfff", b"\xff", b"\xff\xfe", b"NaN", b"Infinity", b"1e", b'"many"',
-                   b'"long"', b'"tok"', b'"m2"', b'"s2"', b'"m3"', b"\r", b'"empty"'):
+                   b'"long"', b'"tok"', b'"m2"', b'"s2"', b'"m3"', b"\r", b'"empty"', b"\x0c", b'"hs"', b'"nm"',
+                   b'"iiiiiiii'):
         assert any(needle in r for r in raws), needle
     expects = {c.expect for b in range(6) for c in hostile_lines(random.Random(SEED + b), 60)}
-    assert {"max_rooms", "max_name_chars", "max_names_per_room", "max_input_chars", "empty command"} <= expects
+    assert {"max_rooms", "max_name_chars", "max_names_per_room", "max_input_chars", "empty command",
+            "must be a non-empty string, got an empty string"} <= expects
     assert {e for _, e in MALFORMED_MAPS} & expects
 
 
@@ -417,6 +435,45 @@ def test_simulate_survives_hostile_plans(examples_file: tuple[Path, list[str]], 
     metrics = json.loads(out.read_text(encoding="utf-8"))
     assert metrics["overall"]["n"] == len(ids) and metrics["inputs"]["unreadable_plan_lines"] >= 4
     assert len(scores.read_text(encoding="utf-8").splitlines()) == len(ids)
+
+
+def test_one_bad_plan_value_costs_only_its_example(examples_file: tuple[Path, list[str]], tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 35, finding 2: `"actions": "111...1"` (5,000 digits) exited 2 with nothing scored."""
+    exs, ids = examples_file
+    plans = tmp_path / "plans.jsonl"
+    plans.write_bytes(b"\n".join([_j({"id": ids[0], "actions": "1" * 5000}),
+                                  _j({"id": ids[1], "actions": '{"actions": [{"action": "say", "text": ' +
+                                      "9" * 5000 + "}]}"}),
+                                  _j({"id": ids[2], "actions": []})]) + b"\n")
+    scores = tmp_path / "s.jsonl"
+    assert main(["simulate", "--plans", str(plans), "--examples", str(exs), "--scores", str(scores),
+                 "--no-progress"]) == 0
+    assert "Traceback" not in capsys.readouterr().err
+    rows = {r["id"]: r for r in map(json.loads, scores.read_text(encoding="utf-8").splitlines())}
+    assert len(rows) == len(ids)
+    for i in (0, 1):
+        assert rows[ids[i]]["invalid"] and "a number of 5000 digits" in rows[ids[i]]["reason"], rows[ids[i]]
+    assert rows[ids[2]]["empty"]
+
+
+def test_examples_file_must_hold_standard_json_examples(examples_file: tuple[Path, list[str]], tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 35, finding 7: an examples file with NaN was scored, an empty one scored 0 examples with exit 0."""
+    import re
+
+    exs, ids = examples_file
+    plans = tmp_path / "plans.jsonl"
+    plans.write_text(json.dumps({"id": ids[0], "actions": []}) + "\n", encoding="utf-8")
+    first = exs.read_text(encoding="utf-8").splitlines()[0]
+    nan, n = re.subn(r'"x": -?[0-9.]+', '"x": NaN', first, count=1)
+    assert n == 1
+    bad, empty = tmp_path / "nan.jsonl", tmp_path / "empty.jsonl"
+    bad.write_text(nan + "\n", encoding="utf-8")
+    empty.write_text("\n \n", encoding="utf-8")
+    _error_line(capsys, ["simulate", "--plans", str(plans), "--examples", str(bad)],
+                f"{bad}:1: not an example record: not standard JSON: NaN is not standard JSON")
+    _error_line(capsys, ["simulate", "--plans", str(plans), "--examples", str(empty)], "no example to score")
 
 
 def test_simulate_empty_plans_warns_and_exits_1(examples_file: tuple[Path, list[str]], tmp_path: Path,

@@ -182,6 +182,13 @@ def read_bytes(path: str | os.PathLike[str]) -> bytes:
         return fh.read()
 
 
+def is_blank(line: bytes | str) -> bool:
+    """Whether an input line holds nothing but JSON whitespace (space, tab, CR; lines are split on LF), the one
+    rule for the lines every JSONL reader skips. Any other character, a form feed or a vertical tab included
+    (Python's strip() takes them for whitespace), makes a line that is answered: as unreadable if need be."""
+    return not line.strip(b" \t\r" if isinstance(line, bytes) else " \t\r")
+
+
 def _refuse_constant(name: str) -> Any:
     raise ValueError(f"{name} is not standard JSON (RFC 8259)")
 
@@ -193,9 +200,20 @@ def _finite_float(text: str) -> float:
     return value
 
 
+def bounded_int(text: str) -> int:
+    """json's `parse_int` that says in plain words why an integer literal is too long to read: Python converts
+    at most `sys.get_int_max_str_digits()` digits (4300) and its own error names interpreter settings."""
+    limit = getattr(sys, "get_int_max_str_digits", lambda: 0)()
+    digits = len(text) - text.startswith("-")
+    if limit and digits > limit:
+        raise ValueError(f"a number of {digits} digits, too long to read (at most {limit})")
+    return int(text)
+
+
 def loads_strict(text: str) -> Any:
-    """json.loads that accepts only RFC 8259 JSON: no NaN/Infinity, no number that overflows to infinity."""
-    return json.loads(text, parse_constant=_refuse_constant, parse_float=_finite_float)
+    """json.loads that accepts only RFC 8259 JSON: no NaN/Infinity, no number that overflows to infinity, no
+    integer too long to convert (a ValueError that says so)."""
+    return json.loads(text, parse_constant=_refuse_constant, parse_float=_finite_float, parse_int=bounded_int)
 
 
 def dumps_strict(data: Any) -> str:

@@ -10,6 +10,7 @@ from __future__ import annotations
 import argparse
 from dataclasses import dataclass, fields
 from functools import lru_cache
+from typing import Any
 
 import yaml
 
@@ -42,6 +43,31 @@ def default_limits() -> Limits:
         return Limits()
     known = {f.name for f in fields(Limits)}
     return Limits(**{k: int(v) for k, v in data.items() if k in known})
+
+
+def kind_of(value: Any) -> str:
+    """What a JSON or YAML value is, in the words a reason uses ("a number", "a list", "an empty string")."""
+    if isinstance(value, str) and not value.strip():
+        return "an empty string" if not value else "a string of only whitespace"
+    return {type(None): "null", bool: "a boolean", int: "a number", float: "a number", str: "a string",
+            list: "a list"}.get(type(value), "an object")
+
+
+def name_problem(value: Any, limits: Limits | None = None) -> str | None:
+    """Why `value` cannot be a name (of a room, a place, an object, a person), or None: the one rule a map's
+    names (voiceplan.planners.request) and an arena's (voiceplan.arenas.model) follow. A name is a string with
+    a non-blank character, of valid Unicode (a lone surrogate cannot be written as UTF-8: the plan or the
+    grammar that repeats it would fail later), within `max_name_chars` (None: no length bound)."""
+    if not isinstance(value, str) or not value.strip():
+        return f"must be a non-empty string, got {kind_of(value)}"
+    if limits is not None and len(value) > limits.max_name_chars:
+        return (f"has {len(value)} characters, over the limit of {limits.max_name_chars} "
+                "(max_name_chars in conf/limits)")
+    try:
+        value.encode("utf-8")
+    except UnicodeEncodeError:
+        return "holds a lone surrogate (\\ud800-\\udfff), not valid Unicode"
+    return None
 
 
 def truncate(text: str, limit: int) -> str:

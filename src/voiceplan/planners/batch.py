@@ -26,8 +26,8 @@ from typing import Any
 
 from tqdm import tqdm
 
-from voiceplan.io import dumps_strict, loads_strict, open_output, read_bytes
-from voiceplan.limits import Limits, default_limits, truncate
+from voiceplan.io import dumps_strict, is_blank, loads_strict, open_output, read_bytes
+from voiceplan.limits import Limits, default_limits, kind_of, truncate
 from voiceplan.planners.base import Planner, PlanResult, plan_many
 from voiceplan.planners.request import refusal
 
@@ -49,25 +49,43 @@ class BatchSummary:
 
 
 def hypotheses_of(record: dict[str, Any]) -> list[str]:
-    """The hypotheses of an input line: `hypotheses` (list) or `command` (one string)."""
-    if isinstance(record.get("hypotheses"), list) and record["hypotheses"]:
-        if not all(isinstance(h, str) for h in record["hypotheses"]):
+    """The hypotheses of an input line: `hypotheses` (a list of strings), else `command` (one string) where
+    `hypotheses` is missing, null or empty. Any other `hypotheses` is a bad line, never silently ignored."""
+    hyps = record.get("hypotheses")
+    if hyps is not None and not isinstance(hyps, list):
+        raise BadLine(f"'hypotheses' must be a list of strings, got {kind_of(hyps)}")
+    if hyps:
+        if not all(isinstance(h, str) for h in hyps):
             raise BadLine("'hypotheses' must be a list of strings")
-        return list(record["hypotheses"])
+        return list(hyps)
     if isinstance(record.get("command"), str):
         return [record["command"]]
     raise BadLine("line needs 'command' (string) or 'hypotheses' (list of strings)")
 
 
-def _readable_id(record: Any) -> Any:
-    """The record's id if it can be written back as standard JSON, else None."""
+def _id_chars(record: Any) -> int | None:
+    """The length of the record's id as the output writes it (compact JSON), or None when there is none or it
+    cannot be written back as standard JSON."""
     if not isinstance(record, dict) or "id" not in record:
         return None
     try:
-        dumps_strict(record["id"])
+        return len(dumps_strict(record["id"]))
     except (ValueError, RecursionError):  # UnicodeEncodeError is a ValueError
         return None
-    return record["id"]
+
+
+def _readable_id(record: Any, limits: Limits) -> Any:
+    """The record's id if it can be written back as standard JSON within max_id_chars, else None."""
+    chars = _id_chars(record)
+    return record["id"] if chars is not None and chars <= limits.max_id_chars else None
+
+
+def _check_id(record: dict[str, Any], limits: Limits) -> None:
+    """Every output line copies its id back: one over max_id_chars makes the line unreadable (id null)."""
+    chars = _id_chars(record)
+    if chars is not None and chars > limits.max_id_chars:
+        raise BadLine(f"the id has {chars} characters, over the limit of {limits.max_id_chars} "
+                      "(max_id_chars in conf/limits)")
 
 
 def _decode(raw: bytes | str) -> str:
@@ -105,8 +123,9 @@ def _check_writable(record: dict[str, Any]) -> None:
 
 def _unreadable(number: int, reason: str, record: Any = None,
                 limits: Limits | None = None) -> dict[str, Any]:
-    text = truncate(f"input line {number}: {reason}", (limits or default_limits()).max_reason_chars)
-    return {"id": _readable_id(record), "actions": [], "reason": text, "line": number}
+    limits = limits or default_limits()
+    text = truncate(f"input line {number}: {reason}", limits.max_reason_chars)
+    return {"id": _readable_id(record, limits), "actions": [], "reason": text, "line": number}
 
 
 def _read_line(raw: bytes | str, number: int,
@@ -116,6 +135,7 @@ def _read_line(raw: bytes | str, number: int,
     try:
         record = _parse(_decode(raw))
         _check_writable(record)
+        _check_id(record, limits)
         hyps = hypotheses_of(record)
     except BadLine as exc:
         return "unreadable", _unreadable(number, str(exc), record, limits), None, []
@@ -173,7 +193,7 @@ def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool 
     limits = limits or default_limits()
     summary = summary if summary is not None else BatchSummary()
     numbered = [(number, _skip_bom(raw) if number == 1 else raw) for number, raw in enumerate(lines, 1)]
-    numbered = [(number, raw) for number, raw in numbered if raw.strip()]
+    numbered = [(number, raw) for number, raw in numbered if not is_blank(raw)]
     with tqdm(total=len(numbered), desc=f"planning ({planner.name})", disable=not progress) as bar:
         for start in range(0, len(numbered), chunk):
             read = [(number, *_read_line(raw, number, limits)) for number, raw in numbered[start:start + chunk]]

@@ -20,7 +20,7 @@ import math
 from collections.abc import Mapping, Sequence
 from typing import Any
 
-from voiceplan.limits import Limits, default_limits
+from voiceplan.limits import Limits, default_limits, kind_of, name_problem
 
 EMPTY_COMMAND = "empty command"
 
@@ -40,7 +40,7 @@ def _too_many_names(where: str, limits: Limits) -> MapShapeError:
 
 def _fields(entry: Any, where: str, known: tuple[str, ...]) -> Mapping[str, Any]:
     if not isinstance(entry, Mapping):
-        raise MapShapeError(f"semantic map: {where} must be an object, got {_kind(entry)}")
+        raise MapShapeError(f"semantic map: {where} must be an object, got {kind_of(entry)}")
     unknown = [k for k in entry if k not in known]
     if unknown:
         raise MapShapeError(f"semantic map: {where} has the unknown field {str(unknown[0])[:40]!r} "
@@ -48,17 +48,10 @@ def _fields(entry: Any, where: str, known: tuple[str, ...]) -> Mapping[str, Any]
     return entry
 
 
-def _kind(value: Any) -> str:
-    return {type(None): "null", bool: "a boolean", int: "a number", float: "a number", str: "a string",
-            list: "a list"}.get(type(value), "an object")
-
-
 def _name(value: Any, where: str, limits: Limits | None) -> str:
-    if not isinstance(value, str) or not value.strip():
-        raise MapShapeError(f"semantic map: {where}.name must be a non-empty string, got {_kind(value)}")
-    if limits is not None and len(value) > limits.max_name_chars:
-        raise MapShapeError(f"semantic map: {where}.name has {len(value)} characters, over the limit of "
-                            f"{limits.max_name_chars} (max_name_chars in conf/limits)")
+    problem = name_problem(value, limits)
+    if problem is not None:
+        raise MapShapeError(f"semantic map: {where}.name {problem}")
     return value
 
 
@@ -67,7 +60,7 @@ def _distance(entry: Mapping[str, Any], where: str, name: str) -> float:
         raise MapShapeError(f"semantic map: {where}.distance is missing (metres from the robot, for {name!r})")
     value = entry["distance"]
     if isinstance(value, bool) or not isinstance(value, (int, float)):
-        raise MapShapeError(f"semantic map: {where}.distance of {name!r} is not a number, got {_kind(value)}")
+        raise MapShapeError(f"semantic map: {where}.distance of {name!r} is not a number, got {kind_of(value)}")
     number = float(value) if isinstance(value, float) or abs(value) < _HUGE else math.inf
     if not math.isfinite(number):  # NaN compares false with everything: the "nearest" would be arbitrary
         raise MapShapeError(f"semantic map: {where}.distance of {name!r} is not a finite number")
@@ -79,7 +72,7 @@ def _list(entry: Mapping[str, Any], key: str, where: str) -> list[Any]:
     if value is None:
         return []
     if not isinstance(value, list):
-        raise MapShapeError(f"semantic map: {where}.{key} must be a list, got {_kind(value)}")
+        raise MapShapeError(f"semantic map: {where}.{key} must be a list, got {kind_of(value)}")
     return value
 
 
@@ -92,12 +85,9 @@ def _place(entry: Any, where: str, limits: Limits | None) -> int:
     if limits is not None and len(objects) >= limits.max_names_per_room:
         raise _too_many_names(where, limits)
     for i, obj in enumerate(objects):
-        if not isinstance(obj, str) or not obj.strip():
-            raise MapShapeError(f"semantic map: {where}.contains_objects[{i}] must be a non-empty string "
-                                f"(an object name), got {_kind(obj)}")
-        if limits is not None and len(obj) > limits.max_name_chars:
-            raise MapShapeError(f"semantic map: {where}.contains_objects[{i}] has {len(obj)} characters, over "
-                                f"the limit of {limits.max_name_chars} (max_name_chars in conf/limits)")
+        problem = name_problem(obj, limits)
+        if problem is not None:
+            raise MapShapeError(f"semantic map: {where}.contains_objects[{i}] {problem}")
     return 1 + len(objects)
 
 

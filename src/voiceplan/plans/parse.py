@@ -13,6 +13,7 @@ from typing import Any
 from jsonschema import Draft202012Validator
 from pydantic import ValidationError
 
+from voiceplan.io import bounded_int
 from voiceplan.plans.schema import Plan, plan_json_schema
 
 PlanLike = Plan | Mapping[str, Any] | str | None
@@ -31,15 +32,35 @@ def _schema_error(exc: ValidationError) -> str:
 
 
 def parse_plan(plan_like: PlanLike) -> Plan:
-    """A Plan from a Plan, a dict, or a model's raw JSON text; PlanError says what is wrong."""
+    """A Plan from a Plan, a dict, or a model's raw JSON text; PlanError says what is wrong, for any value:
+    text that is not JSON, an integer too long to convert, nesting too deep for the validators."""
+    try:
+        return _parse(plan_like)
+    except RecursionError:
+        raise PlanError("violates the plan schema: nested too deeply") from None
+
+
+def parse_plan_entry(entry: Mapping[str, Any]) -> Plan:
+    """The plan of one line of a plans file (`{"id", "actions"}`, `actions` a list or JSON text, or the older
+    `{"id", "error"}`): the one reader `simulate` scores with, so any bad value is an invalid plan, never an
+    exception."""
+    if "error" in entry:
+        raise PlanError(f"planner error: {entry['error']}")
+    if "actions" not in entry:
+        raise PlanError("violates the plan schema: no 'actions' field")
+    actions = entry["actions"]
+    return parse_plan(actions if isinstance(actions, str) else {"actions": actions})
+
+
+def _parse(plan_like: PlanLike) -> Plan:
     if isinstance(plan_like, Plan):
         return plan_like
     if plan_like is None:
         raise PlanError("no plan")
     if isinstance(plan_like, (str, bytes)):
         try:
-            plan_like = json.loads(plan_like)
-        except (json.JSONDecodeError, UnicodeDecodeError) as exc:
+            plan_like = json.loads(plan_like, parse_int=bounded_int)
+        except ValueError as exc:  # JSONDecodeError, UnicodeDecodeError, an integer of thousands of digits
             raise PlanError(f"not JSON: {exc}") from None
     if not isinstance(plan_like, Mapping):
         raise PlanError(f"violates the plan schema: expected an object with 'actions', got {type(plan_like).__name__}")

@@ -16,7 +16,8 @@ from pydantic import ValidationError
 from tqdm import tqdm
 
 from voiceplan.datasets.example import Example
-from voiceplan.io import loads_strict, read_bytes, write_json, write_jsonl
+from voiceplan.io import is_blank, loads_strict, read_bytes, write_json, write_jsonl
+from voiceplan.plans.parse import PlanError, parse_plan_entry
 from voiceplan.sim.executor import Executor, default_executor
 from voiceplan.sim.metrics import Score, aggregate, score
 
@@ -26,19 +27,28 @@ def read_examples(path: str | os.PathLike[str]) -> list[Example]:
     examples: list[Example] = []
     seen: set[str] = set()
     for lineno, raw in enumerate(read_bytes(path).split(b"\n"), 1):
-        if not raw.strip():
+        if is_blank(raw):
             continue
-        try:
+        try:  # standard JSON first: pydantic's own parser takes NaN and Infinity for numbers
+            loads_strict(raw.decode("utf-8"))
             ex = Example.model_validate_json(raw)
         except ValidationError as exc:
             err = exc.errors()[0]
             where = ".".join(str(p) for p in err["loc"])
             raise ValueError(f"{path}:{lineno}: not an example record: {where + ': ' if where else ''}"
                              f"{err['msg']}") from None
+        except UnicodeDecodeError:
+            raise ValueError(f"{path}:{lineno}: not an example record: not UTF-8 text") from None
+        except RecursionError:
+            raise ValueError(f"{path}:{lineno}: not an example record: nested too deeply") from None
+        except ValueError as exc:  # not JSON, NaN, Infinity, an integer too long to read
+            raise ValueError(f"{path}:{lineno}: not an example record: not standard JSON: {exc}") from None
         if ex.id in seen:
             raise ValueError(f"{path}:{lineno}: duplicate example id {ex.id!r}")
         seen.add(ex.id)
         examples.append(ex)
+    if not examples:  # scoring nothing would print a table of zeros and exit 0
+        raise ValueError(f"{path}: no example to score (the file has no non-blank line)")
     return examples
 
 
@@ -47,7 +57,7 @@ def read_plans(path: str | os.PathLike[str]) -> tuple[dict[str, dict[str, Any]],
     plans: dict[str, dict[str, Any]] = {}
     counts = {"unreadable_plan_lines": 0, "duplicate_plan_ids": 0}
     for raw in read_bytes(path).split(b"\n"):
-        if not raw.strip():
+        if is_blank(raw):
             continue
         try:
             entry = loads_strict(raw.decode("utf-8"))
@@ -65,19 +75,15 @@ def read_plans(path: str | os.PathLike[str]) -> tuple[dict[str, dict[str, Any]],
 
 
 def score_entry(entry: dict[str, Any] | None, example: Example, executor: Executor) -> Score:
-    """Score one plans-file entry: an `error` entry or a missing one is invalid, never an exception."""
+    """Score one plans-file entry: a missing entry, an `error` entry or any bad value is invalid, never an
+    exception (voiceplan.plans.parse.parse_plan_entry reads it)."""
     if entry is None:
         return score(None, example, executor, error="no plan")
-    if "error" in entry:
-        return score(None, example, executor, error=f"planner error: {entry['error']}")
-    if "actions" not in entry:
-        return score(None, example, executor, error="violates the plan schema: no 'actions' field")
-    actions = entry["actions"]
-    plan_like: Any = actions if isinstance(actions, str) else {"actions": actions}
     try:
-        return score(plan_like, example, executor)
-    except RecursionError:
-        return score(None, example, executor, error="violates the plan schema: nested too deeply")
+        plan = parse_plan_entry(entry)
+    except PlanError as exc:
+        return score(None, example, executor, error=str(exc))
+    return score(plan, example, executor)
 
 
 def simulate_files(plans_jsonl: str | os.PathLike[str], examples_jsonl: str | os.PathLike[str],
