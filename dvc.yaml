@@ -93,6 +93,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/io.py
       - src/voiceplan/language
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/generate_commands.py
@@ -122,6 +123,7 @@ stages:
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/convert_alfred.py
@@ -181,6 +183,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/check_ground_truth.py
@@ -240,6 +243,7 @@ stages:
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
       - src/voiceplan/language
+      - src/voiceplan/limits.py
       - src/voiceplan/operator/__init__.py
       - src/voiceplan/operator/build.py
       - src/voiceplan/operator/frames.py
@@ -282,6 +286,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/inject_noise.py
@@ -323,6 +328,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/spoken.py

@@ -317,6 +317,17 @@ def arena_files(tmp_path: Path, root: Path) -> dict[str, Path]:
         "start": good.replace("start: ", "start: nowhere # ", 1),
         "not_a_mapping": "- just\n- a list\n",
         "binary": None,
+        # issue 35, finding 3: arenas that used to load, and then refused every command about "the semantic
+        # map", planned batches past the map limits, or failed in the LLM's grammar after loading the model
+        "nan": good.replace("x: 1.4", "x: .nan", 1),
+        "inf": good.replace("size_cm: ", "size_cm: -.inf #", 1),
+        "empty_name": good.replace("- name: desk\n", '- name: ""\n', 1),
+        "long_name": good.replace("- name: desk\n", f"- name: {'d' * 200}\n", 1),
+        "surrogate": good.replace("- name: desk\n", '- name: "de\\ud800sk"\n', 1),
+        "crowded": good.replace("locations:\n", "locations:\n" + "".join(
+            f"- {{name: spot {i}, room: office, x: 1.0, y: 1.0}}\n" for i in range(3000)), 1),
+        "rooms": good.replace("rooms:\n", "rooms:\n" + "".join(f"- room {i}\n" for i in range(100)), 1),
+        "duplicate_key": good.replace("  x: 1.4\n", "  x: 1.4\n  x: 2.4\n", 1),
     }
     paths = {}
     for name, text in files.items():
@@ -335,12 +346,29 @@ def arena_files(tmp_path: Path, root: Path) -> dict[str, Path]:
     ("syntax", "not a usable YAML file"), ("python_tag", "not a usable YAML file"),
     ("bomb", "aliases"), ("category", "no_such_category"), ("start", "nowhere"),
     ("not_a_mapping", "arena"), ("binary", "arena"), ("folder", "is a directory"),
+    ("nan", "locations[0].x: Input should be a finite number"),
+    ("inf", "objects[0].size_cm: Input should be a finite number"),
+    ("empty_name", "locations[3].name: must be a non-empty string, got an empty string"),
+    ("long_name", "locations[3].name: has 200 characters, over the limit of 100 (max_name_chars"),
+    ("surrogate", "locations[3].name: holds a lone surrogate"),
+    ("crowded", "rooms[1] ('office') has 3008 names (its locations and the objects on them), over the limit of "
+                "512 (max_names_per_room"),
+    ("rooms", "rooms: 104 rooms, over the limit of 64 (max_rooms"),
+    ("duplicate_key", "duplicate key 'x'"),
 ])
 def test_bad_arena_is_one_error_line(name: str, expect: str, arena_files: dict[str, Path],
                                      capsys: pytest.CaptureFixture[str]) -> None:
     start = time.monotonic()
-    _error_line(capsys, ["plan", "--env", str(arena_files[name]), "go to the kitchen"], expect)
+    last = _error_line(capsys, ["plan", "--env", str(arena_files[name]), "go to the kitchen"], expect)
     assert time.monotonic() - start < 5  # the alias bomb is refused, not expanded
+    if name not in ("folder", "binary"):
+        assert str(arena_files[name]) in last  # the one line names the file
+    if name in ("crowded", "surrogate"):  # batch mode, and the LLM before its model loads (none is given)
+        src = arena_files[name].with_suffix(".jsonl")
+        src.write_text(json.dumps({"id": "a", "command": "go to the kitchen"}) + "\n", encoding="utf-8")
+        _error_line(capsys, ["plan", "--env", str(arena_files[name]), "--input", str(src), "--output", "-"], expect)
+        _error_line(capsys, ["plan", "--env", str(arena_files[name]), "--planner", "llm", "--model",
+                             str(src.with_name("no_model")), "go to the kitchen"], expect)
 
 
 def test_file_errors_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
