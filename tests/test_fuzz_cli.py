@@ -567,3 +567,87 @@ def test_help_documents_the_exit_status(command: str, capsys: pytest.CaptureFixt
         main([command, "--help"])
     assert exc.value.code == 0
     assert "exit status: 0" in capsys.readouterr().out
+
+
+# ----------------------------------------------------------------------------------------------------
+# issue 35, findings 4 and 5: Ctrl-C, and standard streams that are closed or full
+def _run_with(args: list[str], *, close: tuple[int, ...] = (), stdout: Any = subprocess.PIPE,
+              stderr: Any = subprocess.PIPE) -> subprocess.CompletedProcess[bytes]:
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+
+    def child() -> None:
+        for fd in close:
+            os.close(fd)
+
+    return subprocess.run([sys.executable, "-m", "voiceplan.cli", *args], stdin=subprocess.DEVNULL, stdout=stdout,
+                          stderr=stderr, timeout=PROC_TIMEOUT_S, env=env, preexec_fn=child)
+
+
+@pytest.fixture
+def two_lines(tmp_path: Path) -> Path:
+    src = tmp_path / "in.jsonl"
+    src.write_text("\n".join(json.dumps({"id": i, "command": "go to the kitchen"}) for i in range(2)) + "\n",
+                   encoding="utf-8")
+    return src
+
+
+def test_closed_or_full_stdout_is_one_error_line(two_lines: Path) -> None:
+    """`>&-` gave an AttributeError traceback in batch mode and exit 0 with nothing printed for one command;
+    `>/dev/full` fails at exit. Each is now exit 2 with one error line."""
+    plan = ["plan", "--env", ENV]
+    with open("/dev/full", "wb") as full:
+        runs = [_run_with([*plan, "--input", str(two_lines), "--output", "-"], close=(1,)),
+                _run_with([*plan, "go to the kitchen"], close=(1,)),
+                _run_with([*plan, "go to the kitchen"], stdout=full),
+                _run_with([*plan, "--input", str(two_lines), "--output", "-"], stdout=full),
+                _run_with(["noise", "go to the kitchen"], stdout=full)]
+    for run in runs:
+        err = run.stderr.decode()
+        assert run.returncode == 2 and "Traceback" not in err and "Exception ignored" not in err, err
+        assert err.strip().splitlines()[-1].startswith("voiceplan"), err
+    assert "standard output is closed" in runs[0].stderr.decode() + runs[1].stderr.decode()
+
+
+def test_closed_stdin_is_one_error_line(two_lines: Path, tmp_path: Path) -> None:
+    run = _run_with(["plan", "--env", ENV, "--input", "-", "--output", str(tmp_path / "o.jsonl")], close=(0,))
+    err = run.stderr.decode()
+    assert run.returncode == 2 and "Traceback" not in err and "standard input is closed" in err, err
+
+
+@pytest.mark.parametrize("how", ["closed", "full"])
+def test_closed_or_full_stderr_does_not_fail_the_command(how: str, two_lines: Path, tmp_path: Path) -> None:
+    """`2>&-` or `2>/dev/full` made the progress bar raise: nothing written, exit 1."""
+    out = tmp_path / "o.jsonl"
+    args = ["plan", "--env", ENV, "--input", str(two_lines), "--output", str(out)]
+    if how == "closed":
+        run = _run_with(args, close=(2,))
+    else:
+        with open("/dev/full", "wb") as full:
+            run = _run_with(args, stderr=full)
+    assert run.returncode == 0
+    assert [json.loads(line)["id"] for line in out.read_text(encoding="utf-8").splitlines()] == [0, 1]
+
+
+def test_ctrl_c_is_exit_130_without_traceback_and_keeps_the_old_output(tmp_path: Path) -> None:
+    """SIGINT during a batch printed a KeyboardInterrupt traceback and exited 1 ("some lines unreadable")."""
+    import signal
+
+    src, out = tmp_path / "in.jsonl", tmp_path / "out.jsonl"
+    src.write_text("\n".join(json.dumps({"id": i, "command": "bring me a cola from the kitchen cabinet"})
+                             for i in range(200_000)) + "\n", encoding="utf-8")
+    out.write_text("old\n", encoding="utf-8")
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+    proc = subprocess.Popen([sys.executable, "-m", "voiceplan.cli", "plan", "--env", ENV, "--input", str(src),
+                             "--output", str(out)], stderr=subprocess.PIPE, env=env)
+    try:
+        deadline = time.monotonic() + PROC_TIMEOUT_S
+        while not list(tmp_path.glob(".out.jsonl.*.tmp")) and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)  # planning has begun once its output's temp file exists
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=PROC_TIMEOUT_S)
+    finally:
+        proc.kill()
+    text = err.decode()
+    assert proc.returncode == 130 and "Traceback" not in text, text
+    assert text.strip().splitlines()[-1].endswith("voiceplan plan: interrupted")
+    assert out.read_text(encoding="utf-8") == "old\n" and not list(tmp_path.glob(".*.tmp"))

@@ -63,19 +63,52 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
+INTERRUPTED = 130  # 128 + SIGINT, what a shell reports for a command Ctrl-C ended
+
+
 def main(argv: list[str] | None = None) -> int:
+    """Every `voiceplan` command runs through here: the one place that turns what ends a command early into
+    the documented exit status with one line on stderr. A user error, a closed or full stdout (`>&-`,
+    `>/dev/full`, a reader that went away) is exit 2; Ctrl-C (SIGINT) is 130 and SIGTERM 143, both leaving
+    the previous output as it was (atomic writes); a closed or full stderr never fails a command
+    (io.standard_streams)."""
+    from voiceplan.io import discard_stdout, standard_streams
+
+    with standard_streams():
+        code = _main(argv)
+        if code != INTERRUPTED:
+            try:
+                sys.stdout.flush()  # what print() buffered: a full or closed stdout fails here, not at exit
+            except (OSError, ValueError) as exc:
+                discard_stdout()
+                if code != 2:  # else the error that stopped the command is already said
+                    print(f"voiceplan: error: cannot write standard output: {describe_error(exc)}",
+                          file=sys.stderr)
+                code = 2
+        return code
+
+
+def _main(argv: list[str] | None) -> int:
     parser = build_parser()
-    args = parser.parse_args(argv)
+    try:
+        args = parser.parse_args(argv)
+    except KeyboardInterrupt:
+        return INTERRUPTED
     logging.basicConfig(level=logging.INFO if args.verbose else logging.WARNING, format="%(message)s")
     if not getattr(args, "func", None):
         parser.print_help()
         return 0
-    from voiceplan.io import terminate_as_exit
+    from voiceplan.io import discard_stdout, terminate_as_exit
 
     try:
         with terminate_as_exit():  # a `timeout` kill still removes the half-written output's temp file
             return int(args.func(args) or 0)
+    except KeyboardInterrupt:
+        print(f"voiceplan {args.subcommand}: interrupted", file=sys.stderr)
+        return INTERRUPTED
     except (UserError, OSError, ValueError, OverflowError, RecursionError, _yaml_error()) as exc:
+        if isinstance(exc, BrokenPipeError):
+            discard_stdout()
         print(f"voiceplan {args.subcommand}: error: {describe_error(exc)}", file=sys.stderr)
         return 2
 

@@ -19,6 +19,7 @@ from __future__ import annotations
 
 import errno
 import glob
+import io
 import json
 import os
 import re
@@ -161,10 +162,100 @@ def terminate_as_exit() -> Iterator[None]:
         signal.signal(signal.SIGTERM, previous)
 
 
+class ClosedStream(io.TextIOBase):
+    """Stands in for a standard stream the process was started without (`>&-`, `<&-`): Python sets it to None,
+    and print() to None silently prints nothing, so a command would exit 0 having said nothing. Reading or
+    writing it is an OSError that says which stream is closed (an error line, exit 2)."""
+
+    def __init__(self, name: str) -> None:
+        super().__init__()
+        self.stream_name = name
+
+    def _closed(self, *args: Any) -> Any:
+        raise OSError(errno.EBADF, f"standard {self.stream_name} is closed")
+
+    write = read = readline = _closed
+
+    @property
+    def buffer(self) -> ClosedStream:  # sys.stdin.buffer.read() fails the same way
+        return self
+
+    def flush(self) -> None:
+        return None
+
+
+class QuietStream(io.TextIOBase):
+    """Standard error for messages that must never fail a command: a progress bar or a note written to a
+    closed or full stderr (`2>&-`, `2>/dev/full`) is dropped, not raised, so the output is still written
+    and the exit status still says how it went."""
+
+    def __init__(self, stream: TextIO | None) -> None:
+        super().__init__()
+        self.stream = stream
+
+    def write(self, text: str) -> int:
+        try:
+            if self.stream is not None:
+                self.stream.write(text)
+        except (OSError, ValueError):
+            self.stream = None
+        return len(text)
+
+    def flush(self) -> None:
+        try:
+            if self.stream is not None:
+                self.stream.flush()
+        except (OSError, ValueError):
+            self.stream = None
+
+    def isatty(self) -> bool:
+        try:
+            return self.stream is not None and self.stream.isatty()
+        except (OSError, ValueError):
+            return False
+
+    @property
+    def encoding(self) -> str:  # type: ignore[override]
+        return getattr(self.stream, "encoding", None) or "utf-8"
+
+
+@contextmanager
+def standard_streams() -> Iterator[None]:
+    """While inside: a closed stdin or stdout is a ClosedStream (its use an OSError naming it), stderr is a
+    QuietStream. The streams are put back after, so in-process callers (tests) see their own again."""
+    saved = sys.stdin, sys.stdout, sys.stderr
+    sys.stdin = sys.stdin if sys.stdin is not None else ClosedStream("input")  # type: ignore[assignment]
+    sys.stdout = sys.stdout if sys.stdout is not None else ClosedStream("output")  # type: ignore[assignment]
+    sys.stderr = QuietStream(sys.stderr)
+    try:
+        yield
+    finally:
+        sys.stdin, sys.stdout, sys.stderr = saved
+
+
+def discard_stdout() -> None:
+    """After stdout failed (a closed pipe, a full disk): point its descriptor at /dev/null, so the interpreter's
+    last flush of what is still buffered does not fail again at exit ("Exception ignored ... BrokenPipeError")."""
+    try:
+        fd = sys.__stdout__.fileno() if sys.__stdout__ is not None else None
+    except (OSError, ValueError, AttributeError):
+        return
+    if fd is None:
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    try:
+        os.dup2(devnull, fd)
+    finally:
+        os.close(devnull)
+
+
 @contextmanager
 def open_output(path: str | os.PathLike[str]) -> Iterator[TextIO]:
-    """A text stream to `path`, written atomically; `-` is standard output (written as it goes)."""
+    """A text stream to `path`, written atomically; `-` is standard output (written as it goes; a closed one
+    is an OutputError before anything is written)."""
     if os.fspath(path) == STDIO:
+        if isinstance(sys.stdout, ClosedStream):
+            raise OutputError("cannot write -: standard output is closed")
         yield sys.stdout
         sys.stdout.flush()
         return
@@ -175,6 +266,8 @@ def open_output(path: str | os.PathLike[str]) -> Iterator[TextIO]:
 def read_bytes(path: str | os.PathLike[str]) -> bytes:
     """The bytes of an input file; `-` is standard input. A directory is a clear error."""
     if os.fspath(path) == STDIO:
+        if sys.stdin is None or isinstance(sys.stdin, ClosedStream):
+            raise OSError(errno.EBADF, "standard input is closed")
         return sys.stdin.buffer.read()
     if Path(path).is_dir():
         raise IsADirectoryError(errno.EISDIR, "is a directory, not a file", os.fspath(path))
