@@ -90,3 +90,27 @@ def test_missing_espeak_is_a_clear_error(monkeypatch):
     monkeypatch.setattr(speech, "ESPEAK", "espeak-ng-not-installed-here")
     with pytest.raises(SpeechError, match="espeak-ng is not installed"):
         speech.synthesize("hello")
+
+
+def test_overlong_audio_is_refused_from_its_header(tmp_path, monkeypatch, capsys):
+    """Issue 35, finding 6: a 1-hour WAV was decoded whole (5 s, 1.0 GB) before its length was checked. The
+    header gives the length: the file is refused with no sample decoded, and `transcribe` says so in one line."""
+    import soundfile as sf
+
+    from voiceplan.cli import main
+
+    path = tmp_path / "long.wav"
+    sf.write(path, np.zeros(8000 * 61, dtype=np.float32), 8000, subtype="PCM_U8")  # 61 s, 0.5 MB
+    decoded: list[object] = []
+    real_read = sf.read
+    monkeypatch.setattr(sf, "read", lambda *a, **k: decoded.append(a) or real_read(*a, **k))
+    with pytest.raises(SpeechError, match=r"long.wav: 61.0 s of audio; voice commands must be under 30 s"):
+        speech.read_audio(path)
+    assert main(["transcribe", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert "61.0 s of audio" in err and "Traceback" not in err
+    assert not decoded
+    short = tmp_path / "short.wav"
+    sf.write(short, np.zeros(8000, dtype=np.float32), 8000)
+    assert speech.read_audio(short).size == SAMPLE_RATE and len(decoded) == 1
+    assert speech.read_audio(path, max_seconds=None).size == 61 * SAMPLE_RATE

@@ -37,9 +37,7 @@ import numpy as np
 
 from voiceplan.asr.diverse_beam import Hypothesis, Prefix, StepFn, diverse_beam_search
 from voiceplan.asr.models import ResolvedModel, resolve_model
-from voiceplan.asr.speech import SAMPLE_RATE, SpeechError, first_line, read_audio
-
-MAX_SECONDS = 30.0  # one Whisper window; voice commands are far shorter
+from voiceplan.asr.speech import MAX_SECONDS, SAMPLE_RATE, SpeechError, first_line, read_audio, too_long
 _NOT_WORD = re.compile(r"[^\w\s']|_")
 _LOOSE_APOSTROPHE = re.compile(r"(?<!\w)'|'(?!\w)")
 
@@ -172,7 +170,7 @@ class Recognizer:
             raise RecognitionError(f"{source}: the audio contains NaN or infinite samples")
         seconds = audio.size / SAMPLE_RATE
         if seconds > MAX_SECONDS:
-            raise RecognitionError(f"{source}: {seconds:.1f} s of audio; voice commands must be under {MAX_SECONDS:.0f} s")
+            raise RecognitionError(too_long(source, seconds))
         rms = float(np.sqrt(np.mean(audio.astype(np.float64) ** 2)))
         if rms < self.silence_rms:
             raise RecognitionError(f"{source}: no speech detected (RMS {rms:.2g} below {self.silence_rms:g})")

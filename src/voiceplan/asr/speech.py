@@ -22,6 +22,7 @@ import soundfile as sf
 from voiceplan.io import atomic_path
 
 SAMPLE_RATE = 16_000
+MAX_SECONDS = 30.0  # one Whisper window; voice commands are far shorter
 ESPEAK = "espeak-ng"
 NoiseKind = Literal["white", "pink"]
 
@@ -161,13 +162,27 @@ def speak_to_wav(text: str, path: str | os.PathLike[str], **options: object) -> 
     return write_wav(path, synthesize(text, **options))  # type: ignore[arg-type]
 
 
-def read_audio(path: str | os.PathLike[str]) -> np.ndarray:
-    """Read any file libsndfile understands (WAV, FLAC, OGG) as 16 kHz mono float32."""
+def too_long(source: str, seconds: float, max_seconds: float = MAX_SECONDS) -> str:
+    """The one reason audio over `max_seconds` is refused (from the file's header or from the samples)."""
+    return f"{source}: {seconds:.1f} s of audio; voice commands must be under {max_seconds:.0f} s"
+
+
+def read_audio(path: str | os.PathLike[str], max_seconds: float | None = MAX_SECONDS) -> np.ndarray:
+    """Read any file libsndfile understands (WAV, FLAC, OGG) as 16 kHz mono float32.
+
+    Audio longer than `max_seconds` (None: no bound) is refused from the length its header gives, before any
+    sample is decoded, and at most that much is ever read: a 1-hour WAV took 5 s and 1 GB to refuse."""
     source = Path(path)
     if not source.is_file():
         raise SpeechError(f"no audio file at {source}")
     try:
-        audio, sr = sf.read(source, dtype="float32", always_2d=True)
+        info = sf.info(source)
+        frames = -1
+        if max_seconds is not None and info.samplerate > 0:
+            if info.frames / info.samplerate > max_seconds:
+                raise SpeechError(too_long(source.name, info.frames / info.samplerate, max_seconds))
+            frames = math.ceil(max_seconds * info.samplerate) + 1  # a header that understates cannot cost more
+        audio, sr = sf.read(source, frames=frames, dtype="float32", always_2d=True)
     except (sf.LibsndfileError, RuntimeError) as exc:
         raise SpeechError(
             f"cannot read {source} as audio (not a WAV/FLAC/OGG file, or corrupt): {first_line(exc)}"
