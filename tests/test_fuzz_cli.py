@@ -422,6 +422,9 @@ def test_noise_bounds_its_work(capsys: pytest.CaptureFixture[str]) -> None:
     _error_line(capsys, ["noise", *(["word"] * (lim.max_words + 1))], "--max-words")
     _error_line(capsys, ["noise", "-n", str(lim.max_hypotheses + 1), "go"], "--max-hypotheses")
     _error_line(capsys, ["noise", "go \udcff there"], "not valid UTF-8")
+    # issue 35, finding 1: one long word (4,000 characters ran for minutes; 300, old code's quick case, is enough)
+    _error_line(capsys, ["noise", "--wer", "0.1", "go to the " + "ab" * 150], "max_word_chars")
+    _error_line(capsys, ["noise", "--catastrophic", "x" * (lim.max_word_chars + 1)], "max_word_chars")
     start = time.monotonic()
     assert main(["noise", "--wer", "1.0", *(["bring", "the", "cup"] * (lim.max_words // 3))]) == 0
     assert main(["noise", "--catastrophic", "-n", str(lim.max_hypotheses), "go to the kitchen"]) == 0
