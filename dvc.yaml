@@ -93,6 +93,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/io.py
       - src/voiceplan/language
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/generate_commands.py
@@ -122,6 +123,7 @@ stages:
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/convert_alfred.py
@@ -181,6 +183,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/metric_table.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
@@ -241,6 +244,7 @@ stages:
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
       - src/voiceplan/language
+      - src/voiceplan/limits.py
       - src/voiceplan/operator/__init__.py
       - src/voiceplan/operator/build.py
       - src/voiceplan/operator/frames.py
@@ -283,6 +287,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/inject_noise.py
@@ -299,6 +304,7 @@ stages:
     params:
       - seed
       - noise
+      - limits.max_word_chars
     outs:
       - data/noisy
     metrics:
@@ -323,6 +329,7 @@ stages:
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
       - src/voiceplan/io.py
+      - src/voiceplan/limits.py
       - src/voiceplan/paths.py
       - src/voiceplan/pipeline/__init__.py
       - src/voiceplan/pipeline/spoken.py

@@ -130,6 +130,14 @@ def empty_command(rng: random.Random) -> Case:
     return Case(_j({"id": "empty", **record}), "empty", expect="empty command")
 
 
+def blank_name(rng: random.Random) -> Case:
+    """Issue 35, finding 7: an empty name was refused as "must be a non-empty string, got a string"."""
+    name, said = rng.choice([("", "an empty string"), ("  \t", "a string of only whitespace")])
+    smap = rng.choice([{"rooms": [{"name": name}]}, _surface(name=name), _surface(contains_objects=[name])])
+    return Case(_j({"id": "nm", "command": "bring me a cola", "map": smap}), "nm",
+                expect=f"must be a non-empty string, got {said}")
+
+
 def hostile_lines(rng: random.Random, n: int) -> list[Case]:
     """`n` generated lines over every class of issues 11 and 20 (and a share of ordinary ones)."""
     lim = default_limits()
@@ -187,6 +195,13 @@ def hostile_lines(rng: random.Random, n: int) -> list[Case]:
                      b'[{"name": "d", "distance": NaN}]}]}}', None, False),
         lambda: Case(b'{"id": "big", "command": "go", "n": ' + b"9" * 5000 + b"}", None, False),
         lambda: Case(b'{"id": "crlf", "command": "go to the kitchen"}\r', "crlf"),
+        # issue 35: a form feed or vertical tab alone (Python's strip() took it for blank: no output line),
+        # hypotheses that are not a list (silently replaced by `command`), an id too long to copy back
+        lambda: Case(rng.choice([b"\x0c", b"\x0b", b" \x0c\t"]), None, False),
+        lambda: Case(_j({"id": "hs", "hypotheses": rng.choice(["go to the kitchen", 5, {"h": "go"}]),
+                         "command": "go to the kitchen"}), "hs", False),
+        lambda: Case(_j({"id": "i" * rng.randint(lim.max_id_chars, 200_000), "command": "go"}), None, False),
+        lambda: blank_name(rng),
         # issue 20: malformed and over-limit maps, empty commands
         lambda: hostile_maps(rng),
         lambda: hostile_maps(rng),
@@ -207,6 +222,7 @@ def _check_batch(cases: list[Case], out_text: str, code: int, stderr: str) -> No
         assert rec["id"] == case.id, (number, case.raw[:80], rec)
         if not rec["actions"]:
             assert len(rec["reason"]) <= lim.max_reason_chars, (number, len(rec["reason"]))
+            assert "sys." not in rec["reason"], rec  # no interpreter settings (int_max_str_digits) in a reason
         else:
             assert "reason" not in rec, rec  # a planned line is {"id", "actions"} (+ "note")
         if case.expect is not None:
@@ -234,10 +250,12 @@ def test_every_class_is_generated() -> None:
     """The seeded batches above cover each kind of hostile line at least once."""
     raws = [c.raw for b in range(6) for c in hostile_lines(random.Random(SEED + b), 60)]
     for needle in (b"[[[[[[[[", b"\\ud800", b"\\udfff", b"\xff", b"\xff\xfe", b"NaN", b"Infinity", b"1e", b'"many"',
-                   b'"long"', b'"tok"', b'"m2"', b'"s2"', b'"m3"', b"\r", b'"empty"'):
+                   b'"long"', b'"tok"', b'"m2"', b'"s2"', b'"m3"', b"\r", b'"empty"', b"\x0c", b'"hs"', b'"nm"',
+                   b'"iiiiiiii'):
         assert any(needle in r for r in raws), needle
     expects = {c.expect for b in range(6) for c in hostile_lines(random.Random(SEED + b), 60)}
-    assert {"max_rooms", "max_name_chars", "max_names_per_room", "max_input_chars", "empty command"} <= expects
+    assert {"max_rooms", "max_name_chars", "max_names_per_room", "max_input_chars", "empty command",
+            "must be a non-empty string, got an empty string"} <= expects
     assert {e for _, e in MALFORMED_MAPS} & expects
 
 
@@ -299,6 +317,17 @@ def arena_files(tmp_path: Path, root: Path) -> dict[str, Path]:
         "start": good.replace("start: ", "start: nowhere # ", 1),
         "not_a_mapping": "- just\n- a list\n",
         "binary": None,
+        # issue 35, finding 3: arenas that used to load, and then refused every command about "the semantic
+        # map", planned batches past the map limits, or failed in the LLM's grammar after loading the model
+        "nan": good.replace("x: 1.4", "x: .nan", 1),
+        "inf": good.replace("size_cm: ", "size_cm: -.inf #", 1),
+        "empty_name": good.replace("- name: desk\n", '- name: ""\n', 1),
+        "long_name": good.replace("- name: desk\n", f"- name: {'d' * 200}\n", 1),
+        "surrogate": good.replace("- name: desk\n", '- name: "de\\ud800sk"\n', 1),
+        "crowded": good.replace("locations:\n", "locations:\n" + "".join(
+            f"- {{name: spot {i}, room: office, x: 1.0, y: 1.0}}\n" for i in range(3000)), 1),
+        "rooms": good.replace("rooms:\n", "rooms:\n" + "".join(f"- room {i}\n" for i in range(100)), 1),
+        "duplicate_key": good.replace("  x: 1.4\n", "  x: 1.4\n  x: 2.4\n", 1),
     }
     paths = {}
     for name, text in files.items():
@@ -317,12 +346,29 @@ def arena_files(tmp_path: Path, root: Path) -> dict[str, Path]:
     ("syntax", "not a usable YAML file"), ("python_tag", "not a usable YAML file"),
     ("bomb", "aliases"), ("category", "no_such_category"), ("start", "nowhere"),
     ("not_a_mapping", "arena"), ("binary", "arena"), ("folder", "is a directory"),
+    ("nan", "locations[0].x: Input should be a finite number"),
+    ("inf", "objects[0].size_cm: Input should be a finite number"),
+    ("empty_name", "locations[3].name: must be a non-empty string, got an empty string"),
+    ("long_name", "locations[3].name: has 200 characters, over the limit of 100 (max_name_chars"),
+    ("surrogate", "locations[3].name: holds a lone surrogate"),
+    ("crowded", "rooms[1] ('office') has 3008 names (its locations and the objects on them), over the limit of "
+                "512 (max_names_per_room"),
+    ("rooms", "rooms: 104 rooms, over the limit of 64 (max_rooms"),
+    ("duplicate_key", "duplicate key 'x'"),
 ])
 def test_bad_arena_is_one_error_line(name: str, expect: str, arena_files: dict[str, Path],
                                      capsys: pytest.CaptureFixture[str]) -> None:
     start = time.monotonic()
-    _error_line(capsys, ["plan", "--env", str(arena_files[name]), "go to the kitchen"], expect)
+    last = _error_line(capsys, ["plan", "--env", str(arena_files[name]), "go to the kitchen"], expect)
     assert time.monotonic() - start < 5  # the alias bomb is refused, not expanded
+    if name not in ("folder", "binary"):
+        assert str(arena_files[name]) in last  # the one line names the file
+    if name in ("crowded", "surrogate"):  # batch mode, and the LLM before its model loads (none is given)
+        src = arena_files[name].with_suffix(".jsonl")
+        src.write_text(json.dumps({"id": "a", "command": "go to the kitchen"}) + "\n", encoding="utf-8")
+        _error_line(capsys, ["plan", "--env", str(arena_files[name]), "--input", str(src), "--output", "-"], expect)
+        _error_line(capsys, ["plan", "--env", str(arena_files[name]), "--planner", "llm", "--model",
+                             str(src.with_name("no_model")), "go to the kitchen"], expect)
 
 
 def test_file_errors_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
@@ -376,6 +422,9 @@ def test_noise_bounds_its_work(capsys: pytest.CaptureFixture[str]) -> None:
     _error_line(capsys, ["noise", *(["word"] * (lim.max_words + 1))], "--max-words")
     _error_line(capsys, ["noise", "-n", str(lim.max_hypotheses + 1), "go"], "--max-hypotheses")
     _error_line(capsys, ["noise", "go \udcff there"], "not valid UTF-8")
+    # issue 35, finding 1: one long word (4,000 characters ran for minutes; 300, old code's quick case, is enough)
+    _error_line(capsys, ["noise", "--wer", "0.1", "go to the " + "ab" * 150], "max_word_chars")
+    _error_line(capsys, ["noise", "--catastrophic", "x" * (lim.max_word_chars + 1)], "max_word_chars")
     start = time.monotonic()
     assert main(["noise", "--wer", "1.0", *(["bring", "the", "cup"] * (lim.max_words // 3))]) == 0
     assert main(["noise", "--catastrophic", "-n", str(lim.max_hypotheses), "go to the kitchen"]) == 0
@@ -417,6 +466,45 @@ def test_simulate_survives_hostile_plans(examples_file: tuple[Path, list[str]], 
     metrics = json.loads(out.read_text(encoding="utf-8"))
     assert metrics["overall"]["n"] == len(ids) and metrics["inputs"]["unreadable_plan_lines"] >= 4
     assert len(scores.read_text(encoding="utf-8").splitlines()) == len(ids)
+
+
+def test_one_bad_plan_value_costs_only_its_example(examples_file: tuple[Path, list[str]], tmp_path: Path,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 35, finding 2: `"actions": "111...1"` (5,000 digits) exited 2 with nothing scored."""
+    exs, ids = examples_file
+    plans = tmp_path / "plans.jsonl"
+    plans.write_bytes(b"\n".join([_j({"id": ids[0], "actions": "1" * 5000}),
+                                  _j({"id": ids[1], "actions": '{"actions": [{"action": "say", "text": ' +
+                                      "9" * 5000 + "}]}"}),
+                                  _j({"id": ids[2], "actions": []})]) + b"\n")
+    scores = tmp_path / "s.jsonl"
+    assert main(["simulate", "--plans", str(plans), "--examples", str(exs), "--scores", str(scores),
+                 "--no-progress"]) == 0
+    assert "Traceback" not in capsys.readouterr().err
+    rows = {r["id"]: r for r in map(json.loads, scores.read_text(encoding="utf-8").splitlines())}
+    assert len(rows) == len(ids)
+    for i in (0, 1):
+        assert rows[ids[i]]["invalid"] and "a number of 5000 digits" in rows[ids[i]]["reason"], rows[ids[i]]
+    assert rows[ids[2]]["empty"]
+
+
+def test_examples_file_must_hold_standard_json_examples(examples_file: tuple[Path, list[str]], tmp_path: Path,
+                                                        capsys: pytest.CaptureFixture[str]) -> None:
+    """Issue 35, finding 7: an examples file with NaN was scored, an empty one scored 0 examples with exit 0."""
+    import re
+
+    exs, ids = examples_file
+    plans = tmp_path / "plans.jsonl"
+    plans.write_text(json.dumps({"id": ids[0], "actions": []}) + "\n", encoding="utf-8")
+    first = exs.read_text(encoding="utf-8").splitlines()[0]
+    nan, n = re.subn(r'"x": -?[0-9.]+', '"x": NaN', first, count=1)
+    assert n == 1
+    bad, empty = tmp_path / "nan.jsonl", tmp_path / "empty.jsonl"
+    bad.write_text(nan + "\n", encoding="utf-8")
+    empty.write_text("\n \n", encoding="utf-8")
+    _error_line(capsys, ["simulate", "--plans", str(plans), "--examples", str(bad)],
+                f"{bad}:1: not an example record: not standard JSON: NaN is not standard JSON")
+    _error_line(capsys, ["simulate", "--plans", str(plans), "--examples", str(empty)], "no example to score")
 
 
 def test_simulate_empty_plans_warns_and_exits_1(examples_file: tuple[Path, list[str]], tmp_path: Path,
@@ -482,3 +570,87 @@ def test_help_documents_the_exit_status(command: str, capsys: pytest.CaptureFixt
         main([command, "--help"])
     assert exc.value.code == 0
     assert "exit status: 0" in capsys.readouterr().out
+
+
+# ----------------------------------------------------------------------------------------------------
+# issue 35, findings 4 and 5: Ctrl-C, and standard streams that are closed or full
+def _run_with(args: list[str], *, close: tuple[int, ...] = (), stdout: Any = subprocess.PIPE,
+              stderr: Any = subprocess.PIPE) -> subprocess.CompletedProcess[bytes]:
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+
+    def child() -> None:
+        for fd in close:
+            os.close(fd)
+
+    return subprocess.run([sys.executable, "-m", "voiceplan.cli", *args], stdin=subprocess.DEVNULL, stdout=stdout,
+                          stderr=stderr, timeout=PROC_TIMEOUT_S, env=env, preexec_fn=child)
+
+
+@pytest.fixture
+def two_lines(tmp_path: Path) -> Path:
+    src = tmp_path / "in.jsonl"
+    src.write_text("\n".join(json.dumps({"id": i, "command": "go to the kitchen"}) for i in range(2)) + "\n",
+                   encoding="utf-8")
+    return src
+
+
+def test_closed_or_full_stdout_is_one_error_line(two_lines: Path) -> None:
+    """`>&-` gave an AttributeError traceback in batch mode and exit 0 with nothing printed for one command;
+    `>/dev/full` fails at exit. Each is now exit 2 with one error line."""
+    plan = ["plan", "--env", ENV]
+    with open("/dev/full", "wb") as full:
+        runs = [_run_with([*plan, "--input", str(two_lines), "--output", "-"], close=(1,)),
+                _run_with([*plan, "go to the kitchen"], close=(1,)),
+                _run_with([*plan, "go to the kitchen"], stdout=full),
+                _run_with([*plan, "--input", str(two_lines), "--output", "-"], stdout=full),
+                _run_with(["noise", "go to the kitchen"], stdout=full)]
+    for run in runs:
+        err = run.stderr.decode()
+        assert run.returncode == 2 and "Traceback" not in err and "Exception ignored" not in err, err
+        assert err.strip().splitlines()[-1].startswith("voiceplan"), err
+    assert "standard output is closed" in runs[0].stderr.decode() + runs[1].stderr.decode()
+
+
+def test_closed_stdin_is_one_error_line(two_lines: Path, tmp_path: Path) -> None:
+    run = _run_with(["plan", "--env", ENV, "--input", "-", "--output", str(tmp_path / "o.jsonl")], close=(0,))
+    err = run.stderr.decode()
+    assert run.returncode == 2 and "Traceback" not in err and "standard input is closed" in err, err
+
+
+@pytest.mark.parametrize("how", ["closed", "full"])
+def test_closed_or_full_stderr_does_not_fail_the_command(how: str, two_lines: Path, tmp_path: Path) -> None:
+    """`2>&-` or `2>/dev/full` made the progress bar raise: nothing written, exit 1."""
+    out = tmp_path / "o.jsonl"
+    args = ["plan", "--env", ENV, "--input", str(two_lines), "--output", str(out)]
+    if how == "closed":
+        run = _run_with(args, close=(2,))
+    else:
+        with open("/dev/full", "wb") as full:
+            run = _run_with(args, stderr=full)
+    assert run.returncode == 0
+    assert [json.loads(line)["id"] for line in out.read_text(encoding="utf-8").splitlines()] == [0, 1]
+
+
+def test_ctrl_c_is_exit_130_without_traceback_and_keeps_the_old_output(tmp_path: Path) -> None:
+    """SIGINT during a batch printed a KeyboardInterrupt traceback and exited 1 ("some lines unreadable")."""
+    import signal
+
+    src, out = tmp_path / "in.jsonl", tmp_path / "out.jsonl"
+    src.write_text("\n".join(json.dumps({"id": i, "command": "bring me a cola from the kitchen cabinet"})
+                             for i in range(200_000)) + "\n", encoding="utf-8")
+    out.write_text("old\n", encoding="utf-8")
+    env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+    proc = subprocess.Popen([sys.executable, "-m", "voiceplan.cli", "plan", "--env", ENV, "--input", str(src),
+                             "--output", str(out)], stderr=subprocess.PIPE, env=env)
+    try:
+        deadline = time.monotonic() + PROC_TIMEOUT_S
+        while not list(tmp_path.glob(".out.jsonl.*.tmp")) and proc.poll() is None and time.monotonic() < deadline:
+            time.sleep(0.05)  # planning has begun once its output's temp file exists
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=PROC_TIMEOUT_S)
+    finally:
+        proc.kill()
+    text = err.decode()
+    assert proc.returncode == 130 and "Traceback" not in text, text
+    assert text.strip().splitlines()[-1].endswith("voiceplan plan: interrupted")
+    assert out.read_text(encoding="utf-8") == "old\n" and not list(tmp_path.glob(".*.tmp"))
