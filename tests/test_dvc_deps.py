@@ -62,12 +62,13 @@ def stage_planner(stage: str) -> str | None:
 
 def dynamic_imports(planner: str | None = None) -> dict[str, set[str]]:
     """Modules loaded with importlib from registries grimp cannot read: importer -> what it loads. With
-    `planner`, the planner registry loads only that family: what an evaluation point of it runs."""
+    `planner`, the planner registry loads only that family and those its entry `uses` (the cascade builds the
+    rule parser and the LLM by name): what an evaluation point of it runs."""
     from voiceplan.cli import SUBCOMMAND_MODULES
     from voiceplan.commands.registry import FAMILY_MODULES
-    from voiceplan.planners.registry import planner_entry, planner_names
+    from voiceplan.planners.registry import planner_entry, planner_names, used_families
 
-    families = [planner] if planner else planner_names()
+    families = used_families(planner) if planner else planner_names()
     return {
         "voiceplan.planners.registry": {planner_entry(name).module for name in families},
         "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in FAMILY_MODULES},
@@ -155,24 +156,43 @@ def test_directory_deps_hold_only_code_the_stage_runs(graph: grimp.ImportGraph, 
 
 
 FAMILY_CODE = {"rule": ("voiceplan/planners/rule",),
-               "llm": ("voiceplan/planners/llm", "voiceplan/llm")}
+               "llm": ("voiceplan/planners/llm", "voiceplan/llm"),
+               "cascade": ("voiceplan/planners/cascade.py",)}
 
 
 @pytest.mark.parametrize("stage", sorted(s for s in STAGES if stage_planner(s)))
 def test_each_evaluation_stage_depends_on_its_own_planner_only(graph: grimp.ImportGraph, stage: str) -> None:
     """An LLM edit never makes the rule baseline stale, nor a rule edit the LLM's points (issue 34): no rule
     stage lists LLM code and no LLM stage the rule parser, in dvc.yaml and in the code the stage runs."""
+    from voiceplan.planners.registry import used_families
+
     own = stage_planner(stage)
     assert stage.startswith(f"evaluate_{own}_"), f"{stage}: an evaluation stage is named after its planner"
     assert ROOT / "conf" / "planner" / f"{own}.yaml" in listed(stage), \
         f"{stage}: dvc.yaml does not list its planner's entry conf/planner/{own}.yaml"
-    foreign = [d for family, dirs in FAMILY_CODE.items() if family != own for d in dirs]
-    foreign += [f"conf/planner/{family}.yaml" for family in FAMILY_CODE if family != own]
+    mine = used_families(own)   # the cascade's points run the families it uses too
+    foreign = [d for family, dirs in FAMILY_CODE.items() if family not in mine for d in dirs]
+    foreign += [f"conf/planner/{family}.yaml" for family in FAMILY_CODE if family not in mine]
     deps = [str(d.relative_to(ROOT)) for d in listed(stage)]
     runs = [str(p.relative_to(SRC)) for p in stage_code(graph, stage)]
     for where, paths in (("dvc.yaml lists", deps), ("the stage runs", runs)):
         bad = [p for p in paths if any(f in p for f in foreign)]
         assert not bad, f"{stage} ({own}): {where} another planner's code: {bad}"
+
+
+def test_a_cascade_point_runs_both_families_it_uses() -> None:
+    """The cascade builds the rule parser and the LLM by name (conf/planner/cascade.yaml `uses`), so the
+    closure of the registry narrowed to it holds both families' code, and a future evaluate_cascade_* stage's
+    deps are complete; narrowed to the rule parser it holds neither the cascade nor the LLM."""
+    from voiceplan.runner.closure import closure
+
+    cascade = closure({"voiceplan.planners.registry"}, dynamic_imports("cascade"), root=SRC)
+    assert {"voiceplan.planners.cascade", "voiceplan.planners.rule.planner", "voiceplan.planners.llm.factory",
+            "voiceplan.llm.decoding"} <= cascade
+    rule = closure({"voiceplan.planners.registry"}, dynamic_imports("rule"), root=SRC)
+    assert "voiceplan.planners.rule.planner" in rule
+    assert not {m for m in rule if m.startswith(("voiceplan.planners.cascade", "voiceplan.planners.llm",
+                                                 "voiceplan.llm"))}
 
 
 def test_closure_follows_parent_packages_and_function_imports(graph: grimp.ImportGraph) -> None:

@@ -13,7 +13,7 @@ from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.io import STDIO, output_target, remove_stale_temps_of
 from voiceplan.limits import Limits, default_limits, positive_int, truncate
 from voiceplan.planners.base import PlanResult
-from voiceplan.planners.registry import draft_planner, get_planner, planner_names
+from voiceplan.planners.registry import draft_planner, get_planner, planner_entry, planner_names
 from voiceplan.planners.batch import read_lines, write_plans
 from voiceplan.planners.request import refusal
 
@@ -47,7 +47,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"most hypotheses in one line (default {limits.max_hypotheses}, conf/limits)")
     p.add_argument("--max-reason-chars", type=positive_int, default=limits.max_reason_chars,
                    help=f"a reason longer than this is truncated (default {limits.max_reason_chars})")
-    llm = p.add_argument_group("--planner llm (defaults: the pipeline's prepared model and trained adapter)")
+    llm = p.add_argument_group("--planner llm or cascade (defaults: the pipeline's prepared model and trained adapter)")
     llm.add_argument("--model", help="a prepared model folder (default: models/<model.name>, stage prepare_model)")
     llm.add_argument("--adapter", help="a LoRA adapter folder (default: the trained one when the adaptation uses LoRA)")
     llm.add_argument("--adaptation", choices=conf_options("adaptation"),
@@ -57,12 +57,14 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def make_planner(args: argparse.Namespace, arena: Any) -> Any:
-    """The planner the arguments ask for; LLM options only mean something to --planner llm."""
+    """The planner the arguments ask for; LLM options only mean something to a planner with a model (its
+    registry entry is `adapted`: llm, and the cascade's LLM part)."""
     llm_options = {k: getattr(args, k) for k in ("model", "adapter", "adaptation") if getattr(args, k, None)}
     limits = getattr(args, "limits", None)
-    if args.planner != "llm":
+    if not planner_entry(args.planner).adapted:
         if llm_options:
-            raise ValueError(f"--{next(iter(llm_options))} only applies to --planner llm")
+            with_model = " or ".join(n for n in planner_names() if planner_entry(n).adapted)
+            raise ValueError(f"--{next(iter(llm_options))} only applies to --planner {with_model}")
         return get_planner(args.planner, arena, limits=limits)
     from voiceplan.llm.models import ModelUnavailable
     from voiceplan.config import option_values
@@ -70,7 +72,7 @@ def make_planner(args: argparse.Namespace, arena: Any) -> Any:
     decoding = option_values("decoding", "robot") if args.input is None else {}   # one command: the robot's path
     drafter = draft_planner(decoding.pop("draft_plan", None), arena, limits)
     try:
-        return get_planner("llm", arena, limits=limits, drafter=drafter, **llm_options, **decoding)
+        return get_planner(args.planner, arena, limits=limits, drafter=drafter, **llm_options, **decoding)
     except ModelUnavailable as exc:
         raise PlannerUnavailable(str(exc)) from None
 

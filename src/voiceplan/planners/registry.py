@@ -5,8 +5,8 @@ family is one option of the conf group `conf/planner/` (its factory and whether 
 model), loaded by name (importlib), so only what chooses a planner by name depends on all of them. An
 evaluation point depends on its own family only: the dvc.yaml deps of each `evaluate_<planner>_*` stage are
 its own `conf/planner/<planner>.yaml` and the import closure of the stage with this registry narrowed to that
-family (tests/test_dvc_deps.py); adding a planner touches no file another planner's points depend on
-(docs/architecture.md, "Where new work goes").
+family and the families its entry `uses` (a planner built of others by name: the cascade) (tests/test_dvc_deps.py);
+adding a planner touches no file another planner's points depend on (docs/architecture.md, "Where new work goes").
 """
 from __future__ import annotations
 
@@ -28,6 +28,8 @@ class PlannerEntry:
     factory: str            # "module:callable", called as factory(arena, cfg=..., **options) -> Planner
     adapted: bool = False   # plans with a model and an adaptation (conf/adaptation): an evaluation point names
                             # its adaptation, plans a seeded sample (eval.llm_sample) and records its model
+    uses: tuple[str, ...] = ()   # the families its factory builds by name (get_planner), in its order: the code
+                                 # its points run includes theirs (the cascade: rule, then llm)
 
     @property
     def module(self) -> str:
@@ -45,9 +47,26 @@ def planner_entry(name: str) -> PlannerEntry:
         raise ValueError(f"unknown planner {name!r}; known: {', '.join(planner_names())}")
     values = conf_group(GROUP, name)
     try:
-        return PlannerEntry(**values)
+        entry = PlannerEntry(**{**values, "uses": tuple(values.get("uses") or ())})
     except TypeError as exc:
         raise ValueError(f"conf/{GROUP}/{name}.yaml: {exc}") from None
+    unknown = [used for used in entry.uses if used == name or used not in planner_names()]
+    if unknown:
+        raise ValueError(f"conf/{GROUP}/{name}.yaml: uses {unknown[0]!r}, not another known planner; known: "
+                         f"{', '.join(planner_names())}")
+    return entry
+
+
+def used_families(name: str) -> list[str]:
+    """`name` and every family it builds by name, transitively, each once: whose code its points run."""
+    found: list[str] = []
+    todo = [name]
+    while todo:
+        family = todo.pop(0)
+        if family not in found:
+            found.append(family)
+            todo.extend(planner_entry(family).uses)
+    return found
 
 
 def get_planner(name: str, arena: Arena | None, **options: Any) -> Planner:
