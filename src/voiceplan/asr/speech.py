@@ -7,6 +7,7 @@ last words otherwise). Noise is seeded, so the same text, settings and seed give
 """
 from __future__ import annotations
 
+import io
 import math
 import os
 import shutil
@@ -166,10 +167,29 @@ def read_audio(path: str | os.PathLike[str]) -> np.ndarray:
     source = Path(path)
     if not source.is_file():
         raise SpeechError(f"no audio file at {source}")
+    return _decode(source, str(source))
+
+
+def decode_audio(data: bytes, source: str = "the upload") -> np.ndarray:
+    """`read_audio` of audio bytes already in memory (an HTTP upload, voiceplan.serve)."""
+    return _decode(io.BytesIO(data), source)
+
+
+def audio_seconds(data: bytes, source: str = "the upload") -> float:
+    """How long the audio `data` lasts, from its header alone: bounds the work before anything is decoded."""
+    try:
+        info = sf.info(io.BytesIO(data))
+    except (sf.LibsndfileError, RuntimeError) as exc:
+        raise SpeechError(f"cannot read {source} as audio (not a WAV/FLAC/OGG file, or corrupt): "
+                          f"{first_line(exc)}") from None
+    return info.frames / info.samplerate if info.samplerate > 0 else math.inf
+
+
+def _decode(source: Path | io.BytesIO, name: str) -> np.ndarray:
     try:
         audio, sr = sf.read(source, dtype="float32", always_2d=True)
     except (sf.LibsndfileError, RuntimeError) as exc:
         raise SpeechError(
-            f"cannot read {source} as audio (not a WAV/FLAC/OGG file, or corrupt): {first_line(exc)}"
+            f"cannot read {name} as audio (not a WAV/FLAC/OGG file, or corrupt): {first_line(exc)}"
         ) from None
     return resample(audio.mean(axis=1), sr, SAMPLE_RATE)

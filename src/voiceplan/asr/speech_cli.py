@@ -40,23 +40,18 @@ def register(subparsers: argparse._SubParsersAction) -> None:
 
 
 def _transcribe(args: argparse.Namespace) -> int:
-    from voiceplan.asr.recognize import RecognitionError, Recognizer
-    from voiceplan.asr.settings import asr_settings
+    from voiceplan.asr.recognize import RecognitionError
+    from voiceplan.asr.settings import asr_settings, recognizer as make_recognizer
     from voiceplan.asr.speech import SpeechError, read_audio
 
     try:
         audio = read_audio(args.file)  # before loading a model: bad input fails fast
     except SpeechError as exc:
         raise RecognitionError(str(exc)) from None
-    asr = asr_settings(args.asr)
-    given = {"model": args.model, "beam_size": args.beam_size, "diverse": args.diverse,
-             "diversity_penalty": args.diversity_penalty}
-    asr.update({k: v for k, v in given.items() if v is not None})
-    recognizer = Recognizer(
-        asr["model"], beam_size=int(asr["beam_size"]), num_hypotheses=args.num_hypotheses,
-        diverse=bool(asr["diverse"]), diversity_penalty=float(asr["diversity_penalty"]),
-        beams_per_group=int(asr["beams_per_group"]), cpu_threads=args.threads, cache_dir=args.cache_dir,
-    )
+    recognizer = make_recognizer(asr_settings(args.asr), model=args.model, beam_size=args.beam_size,
+                                 diverse=args.diverse, diversity_penalty=args.diversity_penalty,
+                                 num_hypotheses=args.num_hypotheses, cpu_threads=args.threads,
+                                 cache_dir=args.cache_dir)
     for i, text in enumerate(recognizer.transcribe_audio(audio, source=args.file).hypotheses):
         print(f"{i}. {text}")  # same numbering as `voiceplan noise`
     return 0

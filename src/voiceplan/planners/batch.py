@@ -103,13 +103,16 @@ def _check_writable(record: dict[str, Any]) -> None:
         raise BadLine(TOO_DEEP) from None
 
 
-def _unreadable(number: int, reason: str, record: Any = None,
+def _unreadable(number: int | None, reason: str, record: Any = None,
                 limits: Limits | None = None) -> dict[str, Any]:
-    text = truncate(f"input line {number}: {reason}", (limits or default_limits()).max_reason_chars)
-    return {"id": _readable_id(record), "actions": [], "reason": text, "line": number}
+    """The record of a line (None: a request that is no line of a file, voiceplan.serve) that cannot be read."""
+    where = "" if number is None else f"input line {number}: "
+    text = truncate(f"{where}{reason}", (limits or default_limits()).max_reason_chars)
+    out = {"id": _readable_id(record), "actions": [], "reason": text}
+    return out if number is None else {**out, "line": number}
 
 
-def _read_line(raw: bytes | str, number: int,
+def _read_line(raw: bytes | str, number: int | None,
                limits: Limits) -> tuple[str, dict[str, Any] | None, dict[str, Any] | None, list[str]]:
     """(kind, output record or None when it still needs planning, the input record, its hypotheses)."""
     record: Any = None
@@ -126,7 +129,7 @@ def _read_line(raw: bytes | str, number: int,
     return "plan", None, record, hyps
 
 
-def _plan_output(result: PlanResult, record: dict[str, Any], number: int,
+def _plan_output(result: PlanResult, record: dict[str, Any], number: int | None,
                  limits: Limits) -> tuple[str, dict[str, Any]]:
     out = result.to_record(record.get("id"))
     for key in ("reason", "note"):
@@ -166,6 +169,22 @@ def plan_records(planner: Planner, lines: Iterable[bytes | str], progress: bool 
             bar.update(len(read))
 
 
+def read_request(raw: bytes | str, limits: Limits) -> tuple[str, dict[str, Any] | None, dict[str, Any] | None,
+                                                         list[str]]:
+    """One request that is no line of a file (an HTTP body, voiceplan.serve), read, checked and refused exactly
+    as a line is, its reason without a line number: (kind, output record or None when it still needs planning,
+    the input record, its hypotheses)."""
+    return _read_line(_skip_bom(raw), None, limits)
+
+
+def request_output(result: PlanResult | None, record: dict[str, Any], limits: Limits) -> tuple[str, dict[str, Any]]:
+    """(kind, output record) of a request `read_request` passed, from its `plan_many` result (None: nested too
+    deeply for the planner), as a planned line's."""
+    if result is None:
+        return "unreadable", _unreadable(None, TOO_DEEP, record, limits)
+    return _plan_output(result, record, None, limits)
+
+
 def _skip_bom(raw: bytes | str) -> bytes | str:
     """The first line without a byte-order mark: it says the file is UTF-8, which is what we read anyway."""
     return raw.removeprefix(BOM) if isinstance(raw, bytes) else raw.removeprefix("\ufeff")
@@ -194,4 +213,4 @@ def plan_file(planner: Planner, input_path: str | os.PathLike[str], output_path:
 
 
 __all__ = ["BOM", "BadLine", "BatchSummary", "hypotheses_of", "plan_file", "plan_records", "read_lines",
-           "write_plans"]
+           "read_request", "request_output", "write_plans"]

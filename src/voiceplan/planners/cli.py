@@ -34,12 +34,19 @@ def register(sub: argparse._SubParsersAction) -> None:
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", nargs="?", help="the command text (omit with --input or --audio)")
     p.add_argument("--env", required=True, help="arena: a name under conf/env/ (e.g. robocup2024) or a YAML path")
-    p.add_argument("--planner", default="rule", choices=planner_names(), help="which planner (default: rule)")
     p.add_argument("--input", help="JSONL: {id, command} or {id, hypotheses} per line (optional 'map')")
     p.add_argument("--output", help="JSONL to write: {id, actions, reason?} per line")
     p.add_argument("--audio", help="a WAV file: transcribed to four hypotheses first")
-    p.add_argument("--asr", default="tiny", metavar="NAME", help="recogniser settings for --audio: conf/asr/NAME.yaml")
-    p.add_argument("--asr-model", help="recogniser model for --audio, overriding --asr's (tiny.en, base, or a path)")
+    add_planner_options(p)
+    p.set_defaults(func=run)
+
+
+def add_planner_options(p: argparse.ArgumentParser, planner: str = "rule") -> None:
+    """The options that choose and bound the planner and the recogniser (`planner`: the default planner): the
+    same for `plan` and `serve` (voiceplan.serve), so both read a command alike."""
+    p.add_argument("--planner", default=planner, choices=planner_names(), help=f"which planner (default: {planner})")
+    p.add_argument("--asr", default="tiny", metavar="NAME", help="recogniser settings for audio: conf/asr/NAME.yaml")
+    p.add_argument("--asr-model", help="recogniser model for audio, overriding --asr's (tiny.en, base, or a path)")
     limits = default_limits()
     p.add_argument("--max-chars", type=positive_int, default=limits.max_chars,
                    help=f"longest command or hypothesis planned (default {limits.max_chars}, conf/limits)")
@@ -53,7 +60,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     llm.add_argument("--adaptation", choices=conf_options("adaptation"),
                      help="LoRA, grammar-constrained decoding and/or retrieved examples (conf/adaptation; "
                           "default: the pipeline's, lora_gcd)")
-    p.set_defaults(func=run)
 
 
 def make_planner(args: argparse.Namespace, arena: Any) -> Any:
@@ -133,13 +139,9 @@ def run(args: argparse.Namespace) -> int:
         _check_text(args.command)
     planner = make_planner(args, arena)
     if args.audio:
-        from voiceplan.asr.recognize import Recognizer
-        from voiceplan.asr.settings import asr_settings
+        from voiceplan.asr.settings import asr_settings, recognizer
 
-        asr = asr_settings(args.asr)
-        hypotheses = Recognizer(model=args.asr_model or asr["model"], beam_size=int(asr["beam_size"]),
-                                diverse=bool(asr["diverse"]), diversity_penalty=float(asr["diversity_penalty"]),
-                                beams_per_group=int(asr["beams_per_group"])).transcribe(args.audio)
+        hypotheses = recognizer(asr_settings(args.asr), model=args.asr_model).transcribe(args.audio)
     else:
         hypotheses = [args.command]
     semantic_map = arena_semantic_map(arena)

@@ -18,13 +18,12 @@ import re
 import signal
 import socket
 import subprocess
-import threading
 from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
-from voiceplan.io import pid_alive
+from voiceplan.io import pid_alive, signals_call
 from voiceplan.paths import project_root, tracking_root
 
 # The one experiment holding every planner's evaluation points (rule and LLM, each adaptation, WER, split).
@@ -195,19 +194,11 @@ class Killed(BaseException):
 @contextmanager
 def signals_raise_killed() -> Iterator[None]:
     """Within the block, SIGTERM and SIGINT raise `Killed` (only possible in the main thread)."""
-    if threading.current_thread() is not threading.main_thread():
-        yield
-        return
-
     def handler(signum: int, frame: Any) -> None:
         raise Killed(signum)
 
-    previous = {sig: signal.signal(sig, handler) for sig in (signal.SIGTERM, signal.SIGINT)}
-    try:
+    with signals_call(handler, (signal.SIGTERM, signal.SIGINT)):
         yield
-    finally:
-        for sig, old in previous.items():
-            signal.signal(sig, old)
 
 
 def mark_orphaned_runs(prefix: str = "voiceplan") -> list[str]:
