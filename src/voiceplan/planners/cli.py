@@ -13,7 +13,7 @@ from voiceplan.arenas.semantic_map import arena_semantic_map
 from voiceplan.io import STDIO, output_target, remove_stale_temps_of
 from voiceplan.limits import Limits, default_limits, positive_int, truncate
 from voiceplan.planners.base import PlanResult
-from voiceplan.planners.registry import draft_planner, get_planner, planner_names
+from voiceplan.planners.registry import draft_planner, get_planner, planner_entry, planner_names
 from voiceplan.planners.batch import read_lines, write_plans
 from voiceplan.planners.request import refusal
 
@@ -34,12 +34,19 @@ def register(sub: argparse._SubParsersAction) -> None:
                        epilog=EPILOG, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("command", nargs="?", help="the command text (omit with --input or --audio)")
     p.add_argument("--env", required=True, help="arena: a name under conf/env/ (e.g. robocup2024) or a YAML path")
-    p.add_argument("--planner", default="rule", choices=planner_names(), help="which planner (default: rule)")
     p.add_argument("--input", help="JSONL: {id, command} or {id, hypotheses} per line (optional 'map')")
     p.add_argument("--output", help="JSONL to write: {id, actions, reason?} per line")
     p.add_argument("--audio", help="a WAV file: transcribed to four hypotheses first")
-    p.add_argument("--asr", default="tiny", metavar="NAME", help="recogniser settings for --audio: conf/asr/NAME.yaml")
-    p.add_argument("--asr-model", help="recogniser model for --audio, overriding --asr's (tiny.en, base, or a path)")
+    add_planner_options(p)
+    p.set_defaults(func=run)
+
+
+def add_planner_options(p: argparse.ArgumentParser, planner: str = "rule") -> None:
+    """The options that choose and bound the planner and the recogniser (`planner`: the default planner): the
+    same for `plan` and `serve` (voiceplan.serve), so both read a command alike."""
+    p.add_argument("--planner", default=planner, choices=planner_names(), help=f"which planner (default: {planner})")
+    p.add_argument("--asr", default="tiny", metavar="NAME", help="recogniser settings for audio: conf/asr/NAME.yaml")
+    p.add_argument("--asr-model", help="recogniser model for audio, overriding --asr's (tiny.en, base, or a path)")
     limits = default_limits()
     p.add_argument("--max-chars", type=positive_int, default=limits.max_chars,
                    help=f"longest command or hypothesis planned (default {limits.max_chars}, conf/limits)")
@@ -47,22 +54,23 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"most hypotheses in one line (default {limits.max_hypotheses}, conf/limits)")
     p.add_argument("--max-reason-chars", type=positive_int, default=limits.max_reason_chars,
                    help=f"a reason longer than this is truncated (default {limits.max_reason_chars})")
-    llm = p.add_argument_group("--planner llm (defaults: the pipeline's prepared model and trained adapter)")
+    llm = p.add_argument_group("--planner llm or cascade (defaults: the pipeline's prepared model and trained adapter)")
     llm.add_argument("--model", help="a prepared model folder (default: models/<model.name>, stage prepare_model)")
     llm.add_argument("--adapter", help="a LoRA adapter folder (default: the trained one when the adaptation uses LoRA)")
     llm.add_argument("--adaptation", choices=conf_options("adaptation"),
                      help="LoRA, grammar-constrained decoding and/or retrieved examples (conf/adaptation; "
                           "default: the pipeline's, lora_gcd)")
-    p.set_defaults(func=run)
 
 
 def make_planner(args: argparse.Namespace, arena: Any) -> Any:
-    """The planner the arguments ask for; LLM options only mean something to --planner llm."""
+    """The planner the arguments ask for; LLM options only mean something to a planner with a model (its
+    registry entry is `adapted`: llm, and the cascade's LLM part)."""
     llm_options = {k: getattr(args, k) for k in ("model", "adapter", "adaptation") if getattr(args, k, None)}
     limits = getattr(args, "limits", None)
-    if args.planner != "llm":
+    if not planner_entry(args.planner).adapted:
         if llm_options:
-            raise ValueError(f"--{next(iter(llm_options))} only applies to --planner llm")
+            with_model = " or ".join(n for n in planner_names() if planner_entry(n).adapted)
+            raise ValueError(f"--{next(iter(llm_options))} only applies to --planner {with_model}")
         return get_planner(args.planner, arena, limits=limits)
     from voiceplan.llm.models import ModelUnavailable
     from voiceplan.config import option_values
@@ -70,7 +78,7 @@ def make_planner(args: argparse.Namespace, arena: Any) -> Any:
     decoding = option_values("decoding", "robot") if args.input is None else {}   # one command: the robot's path
     drafter = draft_planner(decoding.pop("draft_plan", None), arena, limits)
     try:
-        return get_planner("llm", arena, limits=limits, drafter=drafter, **llm_options, **decoding)
+        return get_planner(args.planner, arena, limits=limits, drafter=drafter, **llm_options, **decoding)
     except ModelUnavailable as exc:
         raise PlannerUnavailable(str(exc)) from None
 
@@ -131,13 +139,9 @@ def run(args: argparse.Namespace) -> int:
         _check_text(args.command)
     planner = make_planner(args, arena)
     if args.audio:
-        from voiceplan.asr.recognize import Recognizer
-        from voiceplan.asr.settings import asr_settings
+        from voiceplan.asr.settings import asr_settings, recognizer
 
-        asr = asr_settings(args.asr)
-        hypotheses = Recognizer(model=args.asr_model or asr["model"], beam_size=int(asr["beam_size"]),
-                                diverse=bool(asr["diverse"]), diversity_penalty=float(asr["diversity_penalty"]),
-                                beams_per_group=int(asr["beams_per_group"])).transcribe(args.audio)
+        hypotheses = recognizer(asr_settings(args.asr), model=args.asr_model).transcribe(args.audio)
     else:
         hypotheses = [args.command]
     semantic_map = arena_semantic_map(arena)
