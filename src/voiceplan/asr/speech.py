@@ -176,12 +176,12 @@ def read_audio(path: str | os.PathLike[str], max_seconds: float | None = MAX_SEC
     source = Path(path)
     if not source.is_file():
         raise SpeechError(f"no audio file at {source}")
-    return _decode(source, str(source))
+    return _decode(source, source.name, max_seconds)
 
 
-def decode_audio(data: bytes, source: str = "the upload") -> np.ndarray:
+def decode_audio(data: bytes, source: str = "the upload", max_seconds: float | None = MAX_SECONDS) -> np.ndarray:
     """`read_audio` of audio bytes already in memory (an HTTP upload, voiceplan.serve)."""
-    return _decode(io.BytesIO(data), source)
+    return _decode(io.BytesIO(data), source, max_seconds)
 
 
 def audio_seconds(data: bytes, source: str = "the upload") -> float:
@@ -194,13 +194,15 @@ def audio_seconds(data: bytes, source: str = "the upload") -> float:
     return info.frames / info.samplerate if info.samplerate > 0 else math.inf
 
 
-def _decode(source: Path | io.BytesIO, name: str) -> np.ndarray:
+def _decode(source: Path | io.BytesIO, name: str, max_seconds: float | None) -> np.ndarray:
     try:
         info = sf.info(source)
+        if isinstance(source, io.BytesIO):
+            source.seek(0)   # the header was read from the same buffer
         frames = -1
         if max_seconds is not None and info.samplerate > 0:
             if info.frames / info.samplerate > max_seconds:
-                raise SpeechError(too_long(source.name, info.frames / info.samplerate, max_seconds))
+                raise SpeechError(too_long(name, info.frames / info.samplerate, max_seconds))
             frames = math.ceil(max_seconds * info.samplerate) + 1  # a header that understates cannot cost more
         audio, sr = sf.read(source, frames=frames, dtype="float32", always_2d=True)
     except (sf.LibsndfileError, RuntimeError) as exc:

@@ -1,12 +1,11 @@
 """A WAV upload as the recogniser's input, checked before any decoding: a WAV header, a length the recogniser
-accepts (voiceplan.asr.recognize.MAX_SECONDS, one Whisper window), then decoded and resampled as
+accepts (voiceplan.asr.speech.MAX_SECONDS, one Whisper window), then decoded and resampled as
 `voiceplan plan --audio` reads a file (voiceplan.asr.speech)."""
 from __future__ import annotations
 
 import numpy as np
 
-from voiceplan.asr.recognize import MAX_SECONDS
-from voiceplan.asr.speech import SpeechError, audio_seconds, decode_audio
+from voiceplan.asr.speech import MAX_SECONDS, SpeechError, audio_seconds, decode_audio, too_long
 
 
 class NotWav(ValueError):
@@ -20,7 +19,7 @@ def wav_audio(data: bytes) -> np.ndarray:
         raise NotWav("the upload is not a WAV file (no RIFF/WAVE header)")
     seconds = audio_seconds(data)
     if seconds > MAX_SECONDS:
-        raise SpeechError(f"the upload: {seconds:.1f} s of audio; voice commands must be under {MAX_SECONDS:.0f} s")
+        raise SpeechError(too_long("the upload", seconds))
     return decode_audio(data)
 
 
