@@ -21,6 +21,7 @@ SUBCOMMAND_MODULES: tuple[str, ...] = (
     "voiceplan.sim.cli",           # simulate
     "voiceplan.asr.noise_cli",     # noise
     "voiceplan.asr.speech_cli",    # transcribe, speak
+    "voiceplan.augment.cli",       # augment-arenas
 )
 
 
