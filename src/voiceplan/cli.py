@@ -22,6 +22,7 @@ SUBCOMMAND_MODULES: tuple[str, ...] = (
     "voiceplan.asr.noise_cli",     # noise
     "voiceplan.asr.speech_cli",    # transcribe, speak
     "voiceplan.serve.cli",         # serve
+    "voiceplan.augment.cli",       # augment-arenas
 )
 
 
