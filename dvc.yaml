@@ -193,17 +193,7 @@ stages:
       - src/voiceplan/plans/schema.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/world
@@ -373,7 +363,9 @@ stages:
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
@@ -391,17 +383,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -433,7 +415,9 @@ stages:
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
@@ -451,17 +435,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -494,7 +468,9 @@ stages:
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
@@ -512,17 +488,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -554,7 +520,9 @@ stages:
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/language
       - src/voiceplan/limits.py
@@ -572,17 +540,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -667,17 +625,7 @@ stages:
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/closure.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/registry.py
@@ -743,7 +691,9 @@ stages:
       - src/voiceplan/arenas/model.py
       - src/voiceplan/config.py
       - src/voiceplan/datasets
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
@@ -763,17 +713,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -820,7 +760,9 @@ stages:
       - src/voiceplan/arenas/model.py
       - src/voiceplan/config.py
       - src/voiceplan/datasets
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
@@ -840,17 +782,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -897,7 +829,9 @@ stages:
       - src/voiceplan/arenas/model.py
       - src/voiceplan/config.py
       - src/voiceplan/datasets
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
@@ -917,17 +851,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -971,7 +895,9 @@ stages:
       - src/voiceplan/arenas/model.py
       - src/voiceplan/config.py
       - src/voiceplan/datasets
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
@@ -991,17 +917,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -1047,7 +963,9 @@ stages:
       - src/voiceplan/arenas/model.py
       - src/voiceplan/config.py
       - src/voiceplan/datasets
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
@@ -1067,17 +985,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py
@@ -1123,7 +1031,9 @@ stages:
       - src/voiceplan/arenas/model.py
       - src/voiceplan/config.py
       - src/voiceplan/datasets
-      - src/voiceplan/evaluation
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
       - src/voiceplan/io.py
       - src/voiceplan/limits.py
       - src/voiceplan/llm
@@ -1143,17 +1053,7 @@ stages:
       - src/voiceplan/reporting/reported.py
       - src/voiceplan/runner/__init__.py
       - src/voiceplan/runner/stage.py
-      - src/voiceplan/sim/__init__.py
-      - src/voiceplan/sim/compile.py
-      - src/voiceplan/sim/executor.py
-      - src/voiceplan/sim/field_rules.py
-      - src/voiceplan/sim/field_rules.yaml
-      - src/voiceplan/sim/goal_check.py
-      - src/voiceplan/sim/metrics.py
-      - src/voiceplan/sim/net.py
-      - src/voiceplan/sim/refs.py
-      - src/voiceplan/sim/vocabulary.py
-      - src/voiceplan/sim/vocabulary.yaml
+      - src/voiceplan/sim
       - src/voiceplan/tracking/__init__.py
       - src/voiceplan/tracking/mlflow_run.py
       - src/voiceplan/tracking/sweep.py

@@ -18,7 +18,7 @@ import sys
 # (module, what it adds) — a module that fails to import is reported, not fatal for the others.
 SUBCOMMAND_MODULES: tuple[str, ...] = (
     "voiceplan.planners.cli",      # plan
-    "voiceplan.sim.cli",           # simulate
+    "voiceplan.evaluation.cli",           # simulate
     "voiceplan.asr.noise_cli",     # noise
     "voiceplan.asr.speech_cli",    # transcribe, speak
     "voiceplan.serve.cli",         # serve

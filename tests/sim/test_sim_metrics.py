@@ -9,7 +9,7 @@ from voiceplan.datasets.example import Example
 from voiceplan.io import read_json
 from voiceplan.plans.schema import Plan, actions
 from voiceplan.plans.parse import parse_plan
-from voiceplan.sim.files import simulate_files
+from voiceplan.evaluation.plan_files import simulate_files
 from voiceplan.sim.metrics import aggregate, score
 from voiceplan.bench.simulator import bench_simulator, synth_examples
 from voiceplan.world import goals as g

@@ -48,7 +48,7 @@ def metrics_table(result: dict[str, Any]) -> Table:
 
 
 def run(args: argparse.Namespace) -> int:
-    from voiceplan.sim.files import simulate_files
+    from voiceplan.evaluation.plan_files import simulate_files
 
     result = simulate_files(args.plans, args.examples, out_json=args.output, scores_jsonl=args.scores,
                             progress=not args.no_progress)
