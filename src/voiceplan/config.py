@@ -7,6 +7,7 @@ else in another. Everything here reads files only: no model, no planner.
 """
 from __future__ import annotations
 
+from collections.abc import Sequence
 from typing import Any
 
 from omegaconf import OmegaConf
@@ -25,12 +26,24 @@ def pipeline_config() -> Any:
     params = conf_dir().parent / "params.yaml"
     if params.is_file():
         return OmegaConf.load(params)
+    return composed()
+
+
+def composed(overrides: Sequence[str] = ()) -> Any:
+    """conf/ composed as `dvc exp run` composes it, with Hydra `overrides` (`["asr=base"]`); a missing option
+    is a ValueError naming it. Hydra's global state is cleared before and after, so callers never see it."""
     from hydra import compose, initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
+    from hydra.errors import MissingConfigException
 
     GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(conf_dir()), version_base=None):
-        return compose("config")
+    try:
+        with initialize_config_dir(config_dir=str(conf_dir().resolve()), version_base=None):
+            return compose("config", overrides=list(overrides))
+    except MissingConfigException as exc:
+        raise ValueError(str(exc)) from None
+    finally:
+        GlobalHydra.instance().clear()
 
 
 def conf_options(group: str) -> list[str]:

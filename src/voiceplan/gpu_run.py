@@ -77,14 +77,10 @@ def slug(name: str) -> str:
 
 
 def compose(overrides: Sequence[str]) -> Any:
-    from hydra import compose as hydra_compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
+    """conf/ composed at the GPU profile, with `overrides` (voiceplan.config.composed)."""
+    from voiceplan.config import composed
 
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(str(conf_dir()), version_base=None):
-        cfg = hydra_compose("config", overrides=[f"profile={PROFILE}", *overrides])
-    GlobalHydra.instance().clear()
-    return cfg
+    return composed([f"profile={PROFILE}", *overrides])
 
 
 def _hub_cached(repo_id: str) -> bool:

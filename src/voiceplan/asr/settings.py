@@ -11,26 +11,12 @@ if TYPE_CHECKING:
 
 def asr_settings(name: str) -> dict[str, Any]:
     """The recogniser settings of conf/asr/`name`.yaml, composed as the pipeline composes them."""
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-    from hydra.errors import MissingConfigException
-    from omegaconf import OmegaConf
+    from voiceplan.config import composed, conf_options, plain
 
-    from voiceplan.paths import conf_dir
-
-    conf = conf_dir()
-    known = sorted(p.stem for p in (conf / "asr").glob("*.yaml"))
+    known = conf_options("asr")
     if name not in known:
         raise ValueError(f"unknown recogniser settings {name!r}; known (conf/asr): {', '.join(known)}")
-    GlobalHydra.instance().clear()
-    try:
-        with initialize_config_dir(config_dir=str(conf.resolve()), version_base=None):
-            cfg = compose("config", overrides=[f"asr={name}"])
-    except MissingConfigException as exc:
-        raise ValueError(str(exc)) from None
-    finally:
-        GlobalHydra.instance().clear()
-    return OmegaConf.to_container(cfg.asr, resolve=True)
+    return plain(composed([f"asr={name}"]).asr)
 
 
 def recognizer(settings: Mapping[str, Any], **options: Any) -> Recognizer:

@@ -87,7 +87,7 @@ def register_shipped_adapter(root: Path | None = None, uri: str | None = None) -
     from voiceplan.tracking.registry import weights_digest
 
     root = root or project_root()
-    params = OmegaConf.load(root / "params.yaml")
+    params = OmegaConf.load(root / "params.yaml")   # the repository backfilled, which need not be the cwd's
     adapter = root / str(params.train.out_dir)
     if not (adapter / WEIGHTS).is_file():
         return None

@@ -43,15 +43,11 @@ class TrainJob:
 
     @classmethod
     def from_cfg(cls, cfg: Any) -> "TrainJob":
-        from omegaconf import OmegaConf
-
+        from voiceplan.config import plain
         from voiceplan.datasets.splits import arena_key
         from voiceplan.planners.llm.spec import LLMPlannerSpec
         from voiceplan.training.checkpoints import file_digest
         from voiceplan.training.fingerprint import training_settings
-
-        def plain(node: Any) -> Any:
-            return OmegaConf.to_container(node, resolve=True) if OmegaConf.is_config(node) else node
 
         train = plain(cfg.train)
         data = {"path": str(train["data"]), "dev_per_split": int(train["dev"]["per_split"]),
