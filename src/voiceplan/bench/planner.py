@@ -19,6 +19,8 @@ from typing import Any
 
 import torch
 
+from voiceplan.bench.quantiles import p90
+
 
 def _say(what: str) -> None:
     import sys
@@ -31,9 +33,7 @@ def _rss_mb() -> float:
 
 
 def _quantiles(values: list[float]) -> dict[str, float]:
-    values = sorted(values)
-    p90 = values[min(len(values) - 1, int(round(0.9 * (len(values) - 1))))]
-    return {"median_s_per_plan": round(statistics.median(values), 4), "p90_s_per_plan": round(p90, 4)}
+    return {"median_s_per_plan": round(statistics.median(values), 4), "p90_s_per_plan": round(p90(values), 4)}
 
 
 def _commands(data_dir: Path, n: int, split: str) -> list[Any]:
@@ -106,9 +106,8 @@ def _latency(planner: Any, items: list[tuple[list[str], Any]]) -> tuple[list[dic
         records.append(planner.plan(hyps, smap).to_record(0))
         times.append(time.perf_counter() - start)
         passes.append(timings.decode_steps - before)
-    times.sort()
     return records, {"commands": len(items), "p50_s": round(statistics.median(times), 3),
-                     "p90_s": round(times[min(len(times) - 1, int(round(0.9 * (len(times) - 1))))], 3),
+                     "p90_s": round(p90(times), 3),
                      "passes": sum(passes), "passes_per_command_median": statistics.median(passes),
                      "commands_without_a_pass": sum(n == 0 for n in passes)}
 
