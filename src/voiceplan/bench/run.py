@@ -78,6 +78,17 @@ def bench_llm_planner(data_dir: Path, n: int, adapter: str | None = None,
     return bench_planner(data_dir, n=n, cfg=cfg)
 
 
+def bench_robot_on(data_dir: Path, adapter: str | None = None, adaptation: str | None = None) -> dict[str, Any]:
+    """The robot benchmark on robot.yaml's settings, with `--adapter` and `--adaptation` over them when given."""
+    import dataclasses
+
+    from voiceplan.bench.robot import bench_robot, robot_settings
+
+    settings = robot_settings()
+    changes = {k: v for k, v in (("adapter", adapter), ("adaptation", adaptation)) if v is not None}
+    return bench_robot(data_dir, dataclasses.replace(settings, **changes))
+
+
 def bench_train() -> dict[str, Any]:
     from voiceplan.bench.train import bench_training
 
@@ -97,19 +108,23 @@ BENCHMARKS: dict[str, Callable[..., dict[str, Any]]] = {
     "planner": lambda args: bench_llm_planner(Path(args.data), args.plans, args.adapter, args.adaptation),
     "grammar": lambda args: bench_grammar_backends(),
     "train": lambda args: bench_train(),
+    "robot": lambda args: bench_robot_on(Path(args.data), args.adapter, args.adaptation),
 }
 
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m voiceplan.bench", description=__doc__)
     parser.add_argument("names", nargs="*", help=f"which of {', '.join(BENCHMARKS)} (default: all)")
-    parser.add_argument("--data", default="data", help="datasets to benchmark the simulator on")
+    parser.add_argument("--data", default="data", help="datasets to benchmark the simulator (and draw the "
+                                                          "planner and robot benchmarks' commands) on")
     parser.add_argument("--out", default="reports/bench", help="where the JSON results go")
     parser.add_argument("--plans", type=int, default=64, help="commands the planner benchmark plans")
     parser.add_argument("--adaptation", default=None,
-                        help="the planner benchmark's adaptation (default: the pipeline's), e.g. lora_fewshot_gcd")
+                        help="the planner and robot benchmarks' adaptation (default: the pipeline's), "
+                             "e.g. lora_fewshot_gcd")
     parser.add_argument("--adapter", default=None,
-                        help="the planner benchmark's LoRA adapter (default: the pipeline's, train.out_dir)")
+                        help="the planner and robot benchmarks' LoRA adapter (default: the pipeline's, "
+                             "train.out_dir)")
     args = parser.parse_args(argv)
     unknown = set(args.names) - set(BENCHMARKS)
     if unknown:
