@@ -111,7 +111,9 @@ def test_a_missing_model_is_skipped_in_both_parts(bench_data: Path, tmp_path: Pa
     from voiceplan.bench.robot import bench_robot
 
     settings = small(planners=("llm",), model=str(tmp_path / "no-model"))
-    llm = within_guard(lambda: bench_robot(bench_data, settings))["planners"]["llm"]
+    report = within_guard(lambda: bench_robot(bench_data, settings))
+    assert "no-model" in report["skipped"]   # nothing was timed: the file says so first
+    llm = report["planners"]["llm"]
     assert llm["planner_args"] == ["--planner", "llm", "--model", str(tmp_path / "no-model")]
     assert "no-model" in llm["wav_to_plan"]["skipped"], llm["wav_to_plan"]
     assert llm["service"]["skipped"].startswith("the server exited with 2 before serving: ")

@@ -159,4 +159,8 @@ def bench_robot(data_dir: Path, settings: RobotBench | None = None) -> dict[str,
             result["planners"][name] = {"planner_args": args, **planner_used(name, settings, cfg),
                                         "wav_to_plan": summarize_wav_to_plan(measured, commands),
                                         "service": load_test(serve, env, commands, settings.service)}
+    reasons = [part["skipped"] for parts in result["planners"].values()
+               for part in (parts["wav_to_plan"], parts["service"]) if "skipped" in part]
+    if len(reasons) == 2 * len(result["planners"]):   # nothing was timed: skipped, like the other benchmarks
+        result = {"skipped": reasons[0], **result}
     return result
