@@ -225,7 +225,8 @@ def test_a_new_planner_is_a_module_a_conf_entry_and_a_matrix(smoke_repo):
                                                                  for d in deps)
     stale = json.loads(_run(["dvc", "status", "--json"], repo, env))
     assert stale and all(name.startswith("evaluate_toy_wer@") for name in stale), sorted(stale)
-    _run(["dvc", "repro", "evaluate_toy_wer"], repo, env)
+    # the copy's own code (the editable install points at the checkout the suite runs from)
+    _run(["dvc", "repro", "evaluate_toy_wer"], repo, {**env, "PYTHONPATH": str(repo / "src")})
     params = yaml.safe_load((repo / "params.yaml").read_text())
     for split in params["noise"]["eval_splits"]:
         point = json.loads((repo / params["eval"]["out_dir"] / "toy-none" / f"{split}-wer_0.0.json").read_text())
