@@ -308,13 +308,18 @@ stages:
       - src/voiceplan/arenas/__init__.py
       - src/voiceplan/arenas/model.py
       - src/voiceplan/asr/__init__.py
+      - src/voiceplan/asr/arena_words.py
+      - src/voiceplan/asr/backend.py
       - src/voiceplan/asr/diverse_beam.py
       - src/voiceplan/asr/models.py
       - src/voiceplan/asr/models.yaml
       - src/voiceplan/asr/recognize.py
+      - src/voiceplan/asr/settings.py
       - src/voiceplan/asr/speech.py
       - src/voiceplan/asr/spoken.py
+      - src/voiceplan/asr/text.py
       - src/voiceplan/asr/wer.py
+      - src/voiceplan/config.py
       - src/voiceplan/datasets/__init__.py
       - src/voiceplan/datasets/example.py
       - src/voiceplan/datasets/splits.py
@@ -340,6 +345,84 @@ stages:
       - data/spoken
     metrics:
       - reports/metrics/asr.json:
+          cache: false
+
+  # Recogniser variants (arena bias, diverse beam, sampling) on a sample of the spoken splits, each planned by
+  # the rule parser and the LLM (the spoken points' adaptation): reports/tables/asr_study.md.
+  asr_study:
+    cmd: python stages/asr_study.py --from-params
+    deps:
+      - stages/asr_study.py
+      - src/voiceplan/alfred/__init__.py
+      - src/voiceplan/alfred/alfred.yaml
+      - src/voiceplan/alfred/facts.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/asr/__init__.py
+      - src/voiceplan/asr/arena_words.py
+      - src/voiceplan/asr/backend.py
+      - src/voiceplan/asr/diverse_beam.py
+      - src/voiceplan/asr/models.py
+      - src/voiceplan/asr/models.yaml
+      - src/voiceplan/asr/recognize.py
+      - src/voiceplan/asr/settings.py
+      - src/voiceplan/asr/speech.py
+      - src/voiceplan/asr/spoken.py
+      - src/voiceplan/asr/text.py
+      - src/voiceplan/asr/wer.py
+      - src/voiceplan/config.py
+      - src/voiceplan/datasets
+      - src/voiceplan/evaluation/__init__.py
+      - src/voiceplan/evaluation/points.py
+      - src/voiceplan/evaluation/run.py
+      - src/voiceplan/io.py
+      - src/voiceplan/language
+      - src/voiceplan/limits.py
+      - src/voiceplan/llm
+      - src/voiceplan/metric_table.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/asr_study.py
+      - src/voiceplan/pipeline/evaluate.py
+      - src/voiceplan/planners/__init__.py
+      - src/voiceplan/planners/base.py
+      - src/voiceplan/planners/cascade.py
+      - src/voiceplan/planners/llm
+      - src/voiceplan/planners/registry.py
+      - src/voiceplan/planners/request.py
+      - src/voiceplan/planners/rule
+      - src/voiceplan/plans
+      - src/voiceplan/reporting/__init__.py
+      - src/voiceplan/reporting/reported.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/sim
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/tracking/sweep.py
+      - src/voiceplan/world
+      - conf/planner/rule.yaml
+      - conf/planner/llm.yaml
+      - conf/adaptation/${asr_study.adaptation}.yaml
+      - data/commands
+      - models/${model.name}
+      - ${train.out_dir}
+    params:
+      - seed
+      - asr
+      - asr_study
+      - noise.n_hypotheses
+      - noise.spoken.splits
+      - model
+      - prompt
+      - decoding
+      - train.out_dir
+      - limits
+    outs:
+      - reports/tables/asr_study.md:
+          cache: false
+    metrics:
+      - reports/metrics/asr_study.json:
           cache: false
 
   # Every evaluation point is a run of stages/evaluate.py (voiceplan.pipeline.evaluate, the one code that plans

@@ -7,6 +7,7 @@ defaults:
   - data: default
   - noise: default
   - asr: base                         # the recogniser: base | tiny
+  - asr_study: default               # recogniser variants compared on the spoken sample
   - model: smollm2
   - adaptation: lora_gcd
   - prompt: paper                    # the paper's Fig. 2 prompt | compact (a shorter map)

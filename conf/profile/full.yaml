@@ -13,7 +13,8 @@ defaults:
 profile:
   name: full
   sizes:                    # samples that can tell: a 95 % interval of about +-6.5 points at n = 200, +-9 at 100
-    spoken_per_split: 100   # espeak-ng -> Whisper, both planners
+    spoken_per_split: 200   # espeak-ng -> Whisper, both planners
+    asr_study_per_split: 50    # stage asr_study: each recogniser variant, both planners
     llm_point: 100          # every LLM point of the WER sweep (Fig. 4) and of the ablation (Fig. 5), per split
     llm_operator: null      # every operator command (317 / 324)
     llm_eval:               # the clean points (Fig. 3): all of gpsr2024 and of ALFRED's validation splits

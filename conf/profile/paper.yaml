@@ -15,6 +15,7 @@ profile:
     operator_gpsr2024_seen: 108
     operator_gpsr2024_unseen: 324
     spoken_per_split: 200
+    asr_study_per_split: 200
     llm_point: null            # commands per LLM point of the evaluate_* matrices (null: all)
     llm_operator: null         # commands per operator split for the LLM (evaluate_llm_operator; null: all)
     llm_eval: null          # every example of every split

@@ -31,3 +31,25 @@ def test_unknown_settings_are_one_line(tmp_path, capsys) -> None:
     assert main(["transcribe", str(wav), "--asr", "huge"]) == 2
     err = capsys.readouterr().err
     assert "unknown recogniser settings 'huge'" in err and "base, tiny" in err and len(err.strip().splitlines()) == 1
+
+
+def test_every_setting_reaches_the_recogniser(monkeypatch) -> None:
+    """One map from conf/asr to Recognizer: each key of the settings arrives as its argument."""
+    import voiceplan.asr.recognize as recognize
+    from voiceplan.asr.settings import recognizer
+
+    seen = {}
+
+    class Capture:
+        def __init__(self, model, **kwargs):
+            seen.update(model=model, **kwargs)
+
+    monkeypatch.setattr(recognize, "Recognizer", Capture)
+    settings = {**asr_settings("base"), "bias": "hotwords", "compute_type": "int8", "cpu_threads": 3,
+                "sampling_temperature": 0.5, "sampling_seed": 7, "backend_env": {"CT2_USE_MKL": 1}}
+    recognizer(settings, num_hypotheses=4)
+    for key, value in settings.items():
+        if key == "backend_env":
+            assert seen[key] == {"CT2_USE_MKL": "1"}
+        else:
+            assert seen[key] == value, key

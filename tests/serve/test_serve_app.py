@@ -31,7 +31,7 @@ GOOD = {"id": "good", "command": "go to the office"}
 
 def _app(planner: Any, recognizer: Any = None, **settings: Any):
     return build_app(planner, arena_name="robocup2024", semantic_map=SMAP, limits=default_limits(),
-                     settings=serve_settings().replace(**settings), recognizer=recognizer)
+                     settings=serve_settings().replace(**settings), recognizer=recognizer, arena=ARENA)
 
 
 @pytest.fixture(scope="module")
@@ -197,9 +197,11 @@ class HeardFixed:
     def __init__(self, text: str) -> None:
         self.text = text
         self.audio: list[np.ndarray] = []
+        self.arenas: list[Any] = []
 
-    def transcribe_audio(self, audio: np.ndarray, source: str = "audio") -> Any:
+    def transcribe_audio(self, audio: np.ndarray, source: str = "audio", arena: Any = None) -> Any:
         self.audio.append(audio)
+        self.arenas.append(arena)
         return type("Heard", (), {"hypotheses": [self.text] * 4})()
 
 
@@ -211,6 +213,7 @@ def test_a_wav_upload_is_transcribed_then_planned(rule) -> None:
         assert raw.json() == {"id": "w1", "actions": [{"action": "move_to", "destination": "office"}],
                               "hypotheses": ["go to the office"] * 4}
         assert heard.audio[0].shape == (16000,)
+        assert heard.arenas[0] is ARENA   # the recogniser hears with the service's arena words (conf/asr bias)
         own_map = {"rooms": [{"name": "kitchen", "contains_locations": [{"name": "fridge", "distance": 1}]}]}
         form = client.post("/plan/audio", files={"file": ("cmd.wav", _wav(0.5, 8000), "audio/wav")},
                            data={"id": "w2", "map": json.dumps(own_map)})

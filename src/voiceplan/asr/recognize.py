@@ -25,33 +25,32 @@ from __future__ import annotations
 
 import math
 import os
-import re
 import time
-import unicodedata
 import zlib
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 
+from voiceplan.asr.backend import pin_backend
 from voiceplan.asr.diverse_beam import Hypothesis, Prefix, StepFn, diverse_beam_search
 from voiceplan.asr.models import ResolvedModel, resolve_model
 from voiceplan.asr.speech import MAX_SECONDS, SAMPLE_RATE, SpeechError, first_line, read_audio, too_long
-_NOT_WORD = re.compile(r"[^\w\s']|_")
-_LOOSE_APOSTROPHE = re.compile(r"(?<!\w)'|'(?!\w)")
+from voiceplan.asr.text import normalize_transcript
+
+if TYPE_CHECKING:
+    from voiceplan.arenas.model import Arena
+
+Bias = Literal["none", "hotwords", "prompt"]
+BIASES: tuple[str, ...] = ("none", "hotwords", "prompt")
+
+__all__ = ["RecognitionError", "Recognizer", "Transcription", "compression_ratio", "normalize_transcript"]
 
 
 class RecognitionError(SpeechError):
     """Audio that cannot be transcribed: unreadable, too long, silent (one-line message)."""
-
-
-def normalize_transcript(text: str) -> str:
-    """Planner-ready text: lower case, punctuation removed (apostrophes inside words kept), single spaces."""
-    text = unicodedata.normalize("NFKC", text).lower()
-    text = _NOT_WORD.sub(" ", text)
-    text = _LOOSE_APOSTROPHE.sub(" ", text)
-    return " ".join(text.split())
 
 
 @dataclass(frozen=True)
@@ -90,7 +89,7 @@ class Recognizer:
         self,
         model: str | os.PathLike[str] = "tiny.en",
         device: str = "cpu",
-        compute_type: str = "int8",
+        compute_type: str = "float32",
         beam_size: int = 5,
         num_hypotheses: int = 4,
         diverse: bool = False,
@@ -105,13 +104,27 @@ class Recognizer:
         silence_rms: float = 1e-3,
         no_speech_threshold: float = 0.6,
         log_prob_threshold: float = -1.0,
+        sampling_temperature: float = 0.0,
+        sampling_seed: int = 0,
+        bias: Bias = "none",
+        prompt_template: str = "{names}; {rooms}; {locations}; {categories}; {objects}.",
+        backend_env: Mapping[str, str] | None = None,
     ) -> None:
         if num_hypotheses < 1 or beam_size < 1 or beams_per_group < 1:
             raise ValueError("beam_size, num_hypotheses and beams_per_group must be at least 1")
+        if bias not in BIASES:
+            raise ValueError(f"bias must be one of {', '.join(BIASES)}, got {bias!r}")
+        if bias == "prompt":   # a bad template is an error now, not at the first command
+            from voiceplan.asr.arena_words import GROUPS, prompt_text
+
+            prompt_text({group: [] for group in GROUPS}, prompt_template)
+        self.backend = pin_backend(backend_env or {})   # before CTranslate2 loads a model: it reads them then
+        import ctranslate2
         from faster_whisper import WhisperModel
         from faster_whisper.tokenizer import Tokenizer
 
         self.resolved: ResolvedModel = resolve_model(model, cache_dir)
+        ctranslate2.set_random_seed(sampling_seed)   # read by the model's worker threads when they start
         try:
             self._whisper = WhisperModel(
                 str(self.resolved.path), device=device, compute_type=compute_type,
@@ -124,9 +137,18 @@ class Recognizer:
             self._whisper.hf_tokenizer, multilingual, task="transcribe", language=language if multilingual else None
         )
         self._prompt = [*self._tokenizer.sot_sequence, self._tokenizer.no_timestamps]
+        self.compute_type = compute_type
+        self.cpu_threads = cpu_threads
+        self.bias = bias
+        self.prompt_template = prompt_template
+        self._arena_prompts: dict[str, list[int]] = {}
         self.beam_size = max(beam_size, num_hypotheses)
         self.num_hypotheses = num_hypotheses
         self.diverse = diverse
+        if sampling_temperature < 0 or (diverse and sampling_temperature > 0):
+            raise ValueError("sampling_temperature must be >= 0, and 0 with diverse beam search")
+        self.sampling_temperature = sampling_temperature
+        self.sampling_seed = sampling_seed
         self.diversity_penalty = diversity_penalty
         self.beams_per_group = beams_per_group
         self.max_new_tokens = max_new_tokens
@@ -143,23 +165,51 @@ class Recognizer:
 
     @property
     def decoding(self) -> str:
-        return "diverse_beam" if self.diverse else "beam"
+        if self.diverse:
+            return "diverse_beam"
+        return "sampling" if self.sampling_temperature > 0 else "beam"
 
     # -- public API -------------------------------------------------------------------------
 
-    def transcribe(self, wav_path: str | os.PathLike[str]) -> list[str]:
+    def transcribe(self, wav_path: str | os.PathLike[str], arena: Arena | None = None) -> list[str]:
         """The `num_hypotheses` normalised hypotheses for one audio file, likeliest first."""
-        return self.transcribe_file(wav_path).hypotheses
+        return self.transcribe_file(wav_path, arena).hypotheses
 
-    def transcribe_file(self, wav_path: str | os.PathLike[str]) -> Transcription:
+    def transcribe_file(self, wav_path: str | os.PathLike[str], arena: Arena | None = None) -> Transcription:
         try:
             audio = read_audio(wav_path)
         except SpeechError as exc:
             raise RecognitionError(str(exc)) from None
-        return self.transcribe_audio(audio, source=Path(wav_path).name)
+        return self.transcribe_audio(audio, source=Path(wav_path).name, arena=arena)
 
-    def transcribe_audio(self, audio: np.ndarray, source: str = "audio") -> Transcription:
-        """Transcribe 16 kHz mono float audio (as voiceplan.asr.speech produces)."""
+    def bias_text(self, arena: Arena) -> str | None:
+        """The text this recogniser's `bias` puts before the transcript for `arena` (None: no bias)."""
+        from voiceplan.asr.arena_words import arena_vocabulary, hotword_text, prompt_text
+
+        if self.bias == "none":
+            return None
+        vocabulary = arena_vocabulary(arena)
+        return hotword_text(vocabulary) if self.bias == "hotwords" else prompt_text(vocabulary, self.prompt_template)
+
+    def prompt_for(self, arena: Arena | None) -> list[int]:
+        """The decoder's forced prompt: Whisper's start-of-transcript sequence, after the arena's words in
+        the previous-text slot when `bias` asks for them. faster-whisper builds it (`get_prompt`) exactly as its
+        own `transcribe` does for `hotwords` and `initial_prompt`, truncation to half the context included."""
+        if arena is None or self.bias == "none":
+            return self._prompt
+        if arena.name not in self._arena_prompts:
+            text = self.bias_text(arena) or ""
+            if self.bias == "hotwords":
+                prompt = self._whisper.get_prompt(self._tokenizer, [], without_timestamps=True, hotwords=text)
+            else:
+                previous = self._tokenizer.encode(" " + text.strip())
+                prompt = self._whisper.get_prompt(self._tokenizer, previous, without_timestamps=True)
+            self._arena_prompts[arena.name] = prompt
+        return self._arena_prompts[arena.name]
+
+    def transcribe_audio(self, audio: np.ndarray, source: str = "audio", arena: Arena | None = None) -> Transcription:
+        """Transcribe 16 kHz mono float audio (as voiceplan.asr.speech produces); `arena` gives the words to
+        bias towards (conf/asr `bias`)."""
         from faster_whisper.audio import pad_or_trim
 
         start = time.perf_counter()
@@ -176,11 +226,14 @@ class Recognizer:
             raise RecognitionError(f"{source}: no speech detected (RMS {rms:.2g} below {self.silence_rms:g})")
         features = pad_or_trim(self._whisper.feature_extractor(audio))
         encoded = self._whisper.encode(features)
+        prompt = self.prompt_for(arena)
         if self.diverse:
             limit = min(self.max_new_tokens, math.ceil(self.max_tokens_per_second * seconds) + 8)
-            candidates, no_speech = self._diverse(encoded, limit)
+            candidates, no_speech = self._diverse(encoded, limit, prompt)
+        elif self.sampling_temperature > 0:
+            candidates, no_speech = self._sample(encoded, prompt)
         else:
-            candidates, no_speech = self._beam(encoded)
+            candidates, no_speech = self._beam(encoded, prompt)
         result = self._select(candidates, no_speech, time.perf_counter() - start)
         if not result.hypotheses[0]:
             raise RecognitionError(f"{source}: no speech detected (the recogniser heard no words)")
@@ -190,15 +243,31 @@ class Recognizer:
 
     # -- decoding ---------------------------------------------------------------------------
 
-    def _beam(self, encoded: object, num_hypotheses: int | None = None) -> tuple[list[tuple[str, float]], float]:
+    def _beam(self, encoded: object, prompt: list[int],
+              num_hypotheses: int | None = None) -> tuple[list[tuple[str, float]], float]:
         (result,) = self._whisper.model.generate(
-            encoded, [self._prompt], beam_size=self.beam_size, num_hypotheses=num_hypotheses or self.beam_size,
+            encoded, [prompt], beam_size=self.beam_size, num_hypotheses=num_hypotheses or self.beam_size,
             return_scores=True, return_no_speech_prob=True, max_length=self._whisper.max_length,
         )
         texts = [self._tokenizer.decode(ids) for ids in result.sequences_ids]
         return list(zip(texts, map(float, result.scores))), float(result.no_speech_prob)
 
-    def step_function(self, encoded: object) -> StepFn:
+    def _sample(self, encoded: object, prompt: list[int]) -> tuple[list[tuple[str, float]], float]:
+        """Beam search's best, then temperature samples (twice num_hypotheses, so that de-duplication
+        leaves enough), likeliest first. CTranslate2 seeds each worker thread's generator once, when it first
+        samples (the seed is set before the model's threads start), so a recogniser's samples are the same
+        for the same audio in the same order: the stage's outputs repeat, a command's samples depend on
+        the commands transcribed before it."""
+        beam_best, no_speech = self._beam(encoded, prompt, num_hypotheses=1)
+        (result,) = self._whisper.model.generate(
+            encoded, [prompt], beam_size=1, num_hypotheses=2 * self.num_hypotheses, sampling_topk=0,
+            sampling_temperature=self.sampling_temperature, return_scores=True, max_length=self._whisper.max_length,
+        )
+        samples = [(self._tokenizer.decode(ids), float(score))
+                   for ids, score in zip(result.sequences_ids, result.scores)]
+        return beam_best + sorted(samples, key=lambda c: -c[1]), no_speech
+
+    def step_function(self, encoded: object, prompt: list[int] | None = None) -> StepFn:
         """Next-token log-probabilities for batches of token prefixes, from CTranslate2's decoder.
 
         `generate` forces a prefix given after the start-of-transcript prompt and, with
@@ -207,6 +276,7 @@ class Recognizer:
         """
         import ctranslate2
 
+        prompt = prompt or self._prompt
         memory = np.array(encoded)  # [1, frames, d_model]
         replicated: dict[int, ctranslate2.StorageView] = {}
 
@@ -219,8 +289,9 @@ class Recognizer:
             # price of a greedy step or two more than needed. suppress_blank applies to the first
             # generated position, so only at t == 0 (else end-of-text would be masked at row t).
             results = self._whisper.model.generate(
-                replicated[n], [self._prompt + list(p) for p in prefixes], beam_size=1,
-                max_length=len(self._prompt) + 2 * (t + 1), return_logits_vocab=True, suppress_blank=(t == 0),
+                replicated[n], [prompt + list(p) for p in prefixes], beam_size=1,
+                max_length=min(len(prompt) + 2 * (t + 1), self._whisper.max_length), return_logits_vocab=True,
+                suppress_blank=(t == 0),
             )
             rows = []
             for r in results:
@@ -232,16 +303,17 @@ class Recognizer:
 
         return step
 
-    def _diverse(self, encoded: object, max_new_tokens: int) -> tuple[list[tuple[str, float]], float]:
+    def _diverse(self, encoded: object, max_new_tokens: int,
+                 prompt: list[int]) -> tuple[list[tuple[str, float]], float]:
         groups = diverse_beam_search(
-            self.step_function(encoded), eos_id=self._tokenizer.eot, num_groups=self.num_hypotheses,
+            self.step_function(encoded, prompt), eos_id=self._tokenizer.eot, num_groups=self.num_hypotheses,
             beams_per_group=self.beams_per_group, diversity_penalty=self.diversity_penalty,
             max_new_tokens=max_new_tokens, token_class=self._classes(),
         )
         # Each group's best (the diverse set) and plain beam search's best, likeliest first: with one
         # beam per group, group 1 is greedy search, which beam search usually beats. Then the groups'
         # runners-up as reserves.
-        beam_best, no_speech = self._beam(encoded, num_hypotheses=1)
+        beam_best, no_speech = self._beam(encoded, prompt, num_hypotheses=1)
         bests = sorted([(self._decode(g[0]), g[0].score) for g in groups if g] + beam_best, key=lambda c: -c[1])
         reserves = sorted((h for g in groups for h in g[1:]), key=lambda h: -h.score)
         return bests + [(self._decode(h), h.score) for h in reserves], no_speech

@@ -21,7 +21,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:
     tr.add_argument("--diversity-penalty", type=float, help="Hamming diversity weight (with --diverse)")
     tr.add_argument("--beam-size", type=int)
     tr.add_argument("--num-hypotheses", type=int, default=4)
-    tr.add_argument("--threads", type=int, default=2, help="CPU threads")
+    tr.add_argument("--threads", type=int, help="CPU threads (default: the settings' cpu_threads)")
     tr.add_argument("--cache-dir", help="where assembled models are kept (default $VOICEPLAN_CACHE or ~/.cache/voiceplan)")
     tr.set_defaults(func=_transcribe)
 

@@ -78,8 +78,8 @@ def run_job(job: Mapping[str, Any]) -> dict[str, Any]:
     ready_at = time.time()
     semantic_map = arena_semantic_map(arena)
     wavs = list(job["wavs"])
-    first = _wav_to_plan(asr, planner, wavs[0], semantic_map)
-    rows = [_wav_to_plan(asr, planner, wav, semantic_map) for wav in wavs]
+    first = _wav_to_plan(asr, planner, wavs[0], semantic_map, arena)
+    rows = [_wav_to_plan(asr, planner, wav, semantic_map, arena) for wav in wavs]
     torch = sys.modules.get("torch")   # loaded by a planner with a model only
     return {"pid": os.getpid(), "ready_at": ready_at,
             "load_s": {"recogniser": round(asr_loaded - start, 3), "planner": round(planner_loaded - asr_loaded, 3)},
@@ -89,14 +89,14 @@ def run_job(job: Mapping[str, Any]) -> dict[str, Any]:
             "first_command": first, "rows": rows}
 
 
-def _wav_to_plan(asr: Any, planner: Any, wav: str, semantic_map: Mapping[str, Any]) -> dict[str, Any]:
+def _wav_to_plan(asr: Any, planner: Any, wav: str, semantic_map: Mapping[str, Any], arena: Any = None) -> dict[str, Any]:
     """One WAV read, recognised, then planned on the arena's map, each timed (seconds, 3 decimals); audio the
     recogniser hears nothing in is a row with its `error` and no planning."""
     from voiceplan.asr.recognize import RecognitionError
 
     start = time.perf_counter()
     try:
-        hypotheses = asr.transcribe_file(wav).hypotheses
+        hypotheses = asr.transcribe_file(wav, arena).hypotheses
     except RecognitionError as exc:
         return {"recognition_s": round(time.perf_counter() - start, 3), "error": str(exc)}
     heard = time.perf_counter()

@@ -7,15 +7,17 @@ from typing import Any
 from omegaconf import DictConfig, OmegaConf
 
 from voiceplan.io import write_json, write_jsonl
-from voiceplan.datasets.splits import dataset_path, load_examples
+from voiceplan.datasets.splits import dataset_path, load_examples, split_arena
 from voiceplan.runner.stage import StageError
 from voiceplan.tracking.mlflow_run import tracked_run
 
 
 def run(cfg: DictConfig) -> dict[str, Any]:
-    from voiceplan.asr.recognize import Recognizer
+    from voiceplan.asr.backend import cpu_description, recogniser_environment
+    from voiceplan.asr.settings import recognizer as make_recognizer
     from voiceplan.asr.speech import SpeechError, espeak_available
     from voiceplan.asr.spoken import transcribe_sample
+    from voiceplan.config import plain
 
     spec, asr = cfg.noise.spoken, cfg.asr
     if not espeak_available():
@@ -23,20 +25,20 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                          "else install it with your package manager (e.g. apt-get install espeak-ng)")
     metrics: dict[str, Any] = {}
     params = {"seed": cfg.seed, "noise.spoken": OmegaConf.to_container(spec, resolve=True),
-              "asr": OmegaConf.to_container(asr, resolve=True)}
+              "asr": OmegaConf.to_container(asr, resolve=True), **cpu_description()}
     with tracked_run("spoken", params, cfg) as run_log:
         try:
-            recognizer = Recognizer(asr.model, beam_size=int(asr.beam_size), diverse=bool(asr.diverse),
-                                    diversity_penalty=float(asr.diversity_penalty),
-                                    beams_per_group=int(asr.beams_per_group),
-                                    num_hypotheses=int(cfg.noise.n_hypotheses))
-        except SpeechError as exc:
-            raise StageError(str(exc)) from None
+            recognizer = make_recognizer(plain(asr), num_hypotheses=int(cfg.noise.n_hypotheses))
+        except (SpeechError, ValueError) as exc:
+            raise StageError(f"asr: {exc}") from None
+        metrics["recogniser"] = recogniser_environment(recognizer.backend, recognizer.compute_type,
+                                                       recognizer.cpu_threads)
         for split in spec.splits:
             examples = load_examples(dataset_path(cfg, split))
             spoken, split_metrics = transcribe_sample(examples, int(spec.sample_size), int(cfg.seed),
                                                       Path(spec.workdir) / split, recognizer,
-                                                      snr_db=spec.snr_db, noise=spec.noise_kind)
+                                                      snr_db=spec.snr_db, noise=spec.noise_kind,
+                                                      arena=split_arena(cfg, split))
             write_jsonl(Path(spec.out_dir) / f"{split}.jsonl", (e.to_record() for e in spoken))
             # timings vary run to run: MLflow gets them, the committed metrics file only what is reproducible
             run_log.metrics_from({k: v for k, v in split_metrics.items() if "seconds" in k}, f"{split}.")

@@ -141,7 +141,7 @@ def run(args: argparse.Namespace) -> int:
     if args.audio:
         from voiceplan.asr.settings import asr_settings, recognizer
 
-        hypotheses = recognizer(asr_settings(args.asr), model=args.asr_model).transcribe(args.audio)
+        hypotheses = recognizer(asr_settings(args.asr), model=args.asr_model).transcribe(args.audio, arena)
     else:
         hypotheses = [args.command]
     semantic_map = arena_semantic_map(arena)

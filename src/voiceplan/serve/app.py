@@ -139,10 +139,10 @@ def _audio_request(hypotheses: list[str], fields: Mapping[str, str], semantic_ma
 
 
 def build_app(planner: Planner, *, arena_name: str, semantic_map: Mapping[str, Any] | None, limits: Limits,
-              settings: ServeSettings, recognizer: Callable[[], Any] | None = None) -> FastAPI:
+              settings: ServeSettings, recognizer: Callable[[], Any] | None = None, arena: Any = None) -> FastAPI:
     """The service for `planner` (loaded already: the model is loaded once, before the first request) on the
     arena `arena_name` with its `semantic_map`. `recognizer` builds the Whisper recogniser on first use (None:
-    POST /plan/audio answers 503)."""
+    POST /plan/audio answers 503); it hears with `arena`'s words when its settings bias it (conf/asr `bias`)."""
     batcher = Batcher(planner, settings.max_batch, settings.batch_window_ms / 1000)
     asr_pool = ThreadPoolExecutor(max_workers=1, thread_name_prefix="voiceplan-asr")
     loaded: dict[str, Any] = {}   # the recogniser, touched only on asr_pool's one thread
@@ -150,7 +150,7 @@ def build_app(planner: Planner, *, arena_name: str, semantic_map: Mapping[str, A
     def transcribe(audio: np.ndarray) -> list[str]:
         if "asr" not in loaded:
             loaded["asr"] = recognizer() if recognizer else None
-        return loaded["asr"].transcribe_audio(audio, source="the upload").hypotheses
+        return loaded["asr"].transcribe_audio(audio, source="the upload", arena=arena).hypotheses
 
     @asynccontextmanager
     async def lifespan(_: FastAPI) -> AsyncIterator[None]:

@@ -115,7 +115,7 @@ def run(args: argparse.Namespace) -> int:
     args.input = None                  # make_planner: the robot's decoding (a lone request's speed settings)
     planner = make_planner(args, arena)
     app = build_app(planner, arena_name=str(args.env), semantic_map=arena_semantic_map(arena), limits=limits,
-                    settings=settings, recognizer=lambda: recognizer(asr, model=args.asr_model))
+                    settings=settings, recognizer=lambda: recognizer(asr, model=args.asr_model), arena=arena)
     sock = bind(settings.host, settings.port)
     host, port = sock.getsockname()[:2]
     where = f"[{host}]" if ":" in host else host
