@@ -386,7 +386,6 @@ stages:
       - src/voiceplan/pipeline/evaluate.py
       - src/voiceplan/planners/__init__.py
       - src/voiceplan/planners/base.py
-      - src/voiceplan/planners/cascade.py
       - src/voiceplan/planners/llm
       - src/voiceplan/planners/registry.py
       - src/voiceplan/planners/request.py

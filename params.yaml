@@ -938,6 +938,9 @@ asr:
 asr_study:
   sample_size: 50
   adaptation: lora_fewshot_gcd
+  planners:
+  - rule
+  - llm
   variants:
     beam:
       bias: none

@@ -60,15 +60,32 @@ def stage_planner(stage: str) -> str | None:
     return found[0] if found else None
 
 
-def dynamic_imports(planner: str | None = None) -> dict[str, set[str]]:
+PARAMS = yaml.safe_load((ROOT / "params.yaml").read_text(encoding="utf-8"))
+
+
+def stage_planners(stage: str) -> list[str] | None:
+    """The planners a stage builds by name: an evaluation stage's one (`eval.planner=`), or the `planners` list
+    of a params group the stage reads (stage asr_study: `asr_study.planners`); None: it names none."""
+    one = stage_planner(stage)
+    if one:
+        return [one]
+    for param in STAGES[stage].get("params", []):
+        group = PARAMS.get(param) if isinstance(param, str) else None
+        if isinstance(group, dict) and isinstance(group.get("planners"), list):
+            return [str(p) for p in group["planners"]]
+    return None
+
+
+def dynamic_imports(planner: str | list[str] | None = None) -> dict[str, set[str]]:
     """Modules loaded with importlib from registries grimp cannot read: importer -> what it loads. With
-    `planner`, the planner registry loads only that family and those its entry `uses` (the cascade builds the
-    rule parser and the LLM by name): what an evaluation point of it runs."""
+    `planner` (a name or several), the planner registry loads only those families and those their entries
+    `use` (the cascade builds the rule parser and the LLM by name): what a stage planning with them runs."""
     from voiceplan.cli import SUBCOMMAND_MODULES
     from voiceplan.commands.registry import FAMILY_MODULES
     from voiceplan.planners.registry import planner_entry, planner_names, used_families
 
-    families = used_families(planner) if planner else planner_names()
+    names = [planner] if isinstance(planner, str) else planner
+    families = sorted({f for name in names for f in used_families(name)}) if names else planner_names()
     return {
         "voiceplan.planners.registry": {planner_entry(name).module for name in families},
         "voiceplan.commands.registry": {f"voiceplan.commands.{m}" for m in FAMILY_MODULES},
@@ -88,7 +105,7 @@ def stage_code(graph: grimp.ImportGraph, stage: str) -> set[Path]:
     from voiceplan.runner.closure import closure_files
 
     script = ROOT / STAGES[stage]["cmd"].split()[1]
-    return closure_files(script_imports(script), dynamic_imports(stage_planner(stage)), root=SRC)
+    return closure_files(script_imports(script), dynamic_imports(stage_planners(stage)), root=SRC)
 
 
 def covered(path: Path, deps: list[Path]) -> bool:
@@ -140,7 +157,7 @@ def test_the_closure_reader_agrees_with_grimp(graph: grimp.ImportGraph, stage: s
     from voiceplan.runner.closure import closure
 
     roots = script_imports(ROOT / STAGES[stage]["cmd"].split()[1])
-    dynamic = dynamic_imports(stage_planner(stage))
+    dynamic = dynamic_imports(stage_planners(stage))
     assert closure(roots, dynamic, root=SRC) == closure(roots, dynamic, root=SRC,
                                                         direct=graph.find_modules_directly_imported_by)
 

@@ -103,7 +103,8 @@ def test_the_rule_matrices_expand_over_their_params(root):
     stages = yaml.safe_load((root / "dvc.yaml").read_text())["stages"]
     planning = {name for name, stage in stages.items() if "stages/evaluate.py" not in stage["cmd"]
                 and any(d.startswith("src/voiceplan/planners") for d in stage["deps"])}
-    assert planning <= {"train"}      # its dev evaluation plans through voiceplan.evaluation.run
+    # train's dev evaluation and asr_study's recogniser variants plan through voiceplan.evaluation.run
+    assert planning <= {"train", "asr_study"}
 
 
 def test_the_llm_matrices_expand_over_their_params(root):

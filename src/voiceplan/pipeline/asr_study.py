@@ -7,8 +7,8 @@ it reports WER, oracle WER, distinct hypotheses, the entity error rates (voicepl
 seconds of recognition per command, both planners' SR and SR-or-empty, and SR per second of recognition,
 the measure the issue asks the default to be chosen by (docs/speech.md reads the table).
 
-Timings are the run's own; they go into the committed file rounded to 0.01 s, and the table says
-they are this machine's. Everything else is deterministic (float32 recognition: docs/speech.md). The WAVs
+Timings are the run's own, so they go to MLflow (`<variant>.<split>.seconds_per_command`,
+`<planner>_sr_per_second`), not into the committed outputs, which repeat byte for byte. Everything else is deterministic (float32 recognition: docs/speech.md). The WAVs
 live in a temporary folder: only the committed reports are outputs, so a fresh clone, whose inputs rebuild
 byte for byte, finds the stage up to date instead of spending 40 minutes on it.
 """
@@ -27,27 +27,32 @@ from voiceplan.io import write_json, write_text
 from voiceplan.runner.stage import StageError
 from voiceplan.tracking.mlflow_run import tracked_run
 
-PLANNERS = ("rule", "llm")
-
-
 def _planner(cfg: DictConfig, name: str, split: str) -> Any:
     from voiceplan.pipeline.evaluate import adaptation_config, build_planner
+    from voiceplan.planners.registry import planner_entry
 
     point_cfg = OmegaConf.merge(cfg, {"eval": {"planner": name, "adaptation": str(cfg.asr_study.adaptation)}})
-    adaptation = adaptation_config(point_cfg) if name == "llm" else OmegaConf.create({"name": "none"})
+    try:
+        adapted = planner_entry(name).adapted
+    except ValueError as exc:
+        raise StageError(f"asr_study.planners: {exc}") from None
+    adaptation = adaptation_config(point_cfg) if adapted else OmegaConf.create({"name": "none"})
     return build_planner(point_cfg, split, adaptation)
 
 
-def _table(rows: list[dict[str, Any]]) -> str:
-    head = ("| variant | split | WER | oracle WER | distinct | entity err. (1st) | entity err. (all) | s/cmd "
-            "| rule SR | rule SR-or-empty | LLM SR | LLM SR-or-empty | LLM SR per s |")
+def _cell(value: Any, digits: int) -> str:
+    return "-" if value is None else f"{value:.{digits}f}"
+
+
+def _table(rows: list[dict[str, Any]], planners: list[str]) -> str:
+    head = ("| variant | split | WER | oracle WER | distinct | entity err. (1st) | entity err. (all) | "
+            + " | ".join(f"{p} SR | {p} SR-or-empty" for p in planners) + " |")
     lines = [head, "|" + "---|" * (head.count("|") - 1)]
     for r in rows:
         lines.append(
             f"| {r['variant']} | {r['split']} | {r['wer']:.3f} | {r['oracle_wer']:.3f} | {r['distinct_hypotheses']:.2f} "
-            f"| {r['entity_error_first']:.3f} | {r['entity_error_all']:.3f} | {r['seconds_per_command']:.2f} "
-            f"| {r['rule_sr']:.2f} | {r['rule_sr_or_empty']:.2f} | {r['llm_sr']:.2f} | {r['llm_sr_or_empty']:.2f} "
-            f"| {r['llm_sr_per_second']:.2f} |")
+            f"| {_cell(r['entity_error_first'], 3)} | {_cell(r['entity_error_all'], 3)} | "
+            + " | ".join(f"{r[p + '_sr']:.2f} | {r[p + '_sr_or_empty']:.2f}" for p in planners) + " |")
     return "\n".join(lines) + "\n"
 
 
@@ -67,7 +72,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
         for split in cfg.noise.spoken.splits:
             examples = load_examples(dataset_path(cfg, split))
             arena = split_arena(cfg, split)
-            planners = {name: _planner(cfg, name, split) for name in PLANNERS}
+            planners = {str(name): _planner(cfg, str(name), split) for name in study.planners}
             for variant, overrides in study.variants.items():
                 settings = {**plain(cfg.asr), **(plain(overrides) or {})}
                 try:
@@ -80,22 +85,24 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                 for key in ("wer", "oracle_wer", "distinct_hypotheses", "entity_error_first", "entity_error_all",
                             "entities"):
                     row[key] = asr[key]
-                row["seconds_per_command"] = round(asr["seconds_per_command"], 2)
+                seconds = asr["seconds_per_command"]   # this run's, so MLflow's only: the outputs repeat byte for byte
                 for name, planner in planners.items():
                     _, metrics = evaluate_planner(planner, spoken, desc=f"{variant} {split} {name}")
                     overall = metrics["overall"]
                     row[f"{name}_sr"] = round(float(overall["sr"]), 4)
                     row[f"{name}_sr_or_empty"] = round(float(overall["sr_or_empty"]), 4)
-                row["llm_sr_per_second"] = round(row["llm_sr"] / max(row["seconds_per_command"], 0.01), 3)
                 rows.append(row)
-                run_log.metrics_from({k: v for k, v in row.items() if isinstance(v, (int, float))},
+                timing = {"seconds_per_command": seconds,
+                          **{f"{p}_sr_per_second": row[f"{p}_sr"] / max(seconds, 0.01) for p in planners}}
+                run_log.metrics_from({**{k: v for k, v in row.items() if isinstance(v, (int, float))}, **timing},
                                      f"{variant}.{split}.")
         out = Path(cfg.paths.reports) / "metrics" / "asr_study.json"
         write_json(out, {"rows": rows, "sample_size": int(study.sample_size),
                          "adaptation": str(study.adaptation)})
         table = Path(cfg.paths.reports) / "tables" / "asr_study.md"
-        write_text(table, "Recogniser variants on the spoken sample (stage asr_study; s/cmd: the machine "
-                          "that ran it).\n\n" + _table(rows))
+        write_text(table, "Recogniser variants on the spoken sample (stage asr_study); seconds per command "
+                          "and SR per second are in the run's MLflow metrics and docs/speech.md.\n\n"
+                          + _table(rows, [str(p) for p in study.planners]))
         run_log.artifact(out)
         run_log.artifact(table)
     return {"rows": rows}
