@@ -640,8 +640,11 @@ def test_ctrl_c_is_exit_130_without_traceback_and_keeps_the_old_output(tmp_path:
                              for i in range(200_000)) + "\n", encoding="utf-8")
     out.write_text("old\n", encoding="utf-8")
     env = {**os.environ, "PYTHONPATH": str(Path(__file__).resolve().parents[1] / "src")}
+    # A parent started in the background (nohup, a CI runner) ignores SIGINT and its children inherit that, so
+    # Python would never raise KeyboardInterrupt: the child starts with SIGINT's default, as a terminal gives it.
     proc = subprocess.Popen([sys.executable, "-m", "voiceplan.cli", "plan", "--env", ENV, "--input", str(src),
-                             "--output", str(out)], stderr=subprocess.PIPE, env=env)
+                             "--output", str(out)], stderr=subprocess.PIPE, env=env,
+                            preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         deadline = time.monotonic() + PROC_TIMEOUT_S
         while not list(tmp_path.glob(".out.jsonl.*.tmp")) and proc.poll() is None and time.monotonic() < deadline:
