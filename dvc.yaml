@@ -347,6 +347,119 @@ stages:
       - reports/metrics/asr.json:
           cache: false
 
+  # Training commands spoken in several voices and rates and recognised (issue 37): real recogniser output for
+  # the training data (voiceplan.pipeline.recognise_train); the WAVs are temporary, the hypotheses cached.
+  recognise_train:
+    cmd: python stages/recognise_train.py --from-params
+    deps:
+      - stages/recognise_train.py
+      - src/voiceplan/arenas/__init__.py
+      - src/voiceplan/arenas/model.py
+      - src/voiceplan/asr/__init__.py
+      - src/voiceplan/asr/arena_words.py
+      - src/voiceplan/asr/backend.py
+      - src/voiceplan/asr/diverse_beam.py
+      - src/voiceplan/asr/models.py
+      - src/voiceplan/asr/models.yaml
+      - src/voiceplan/asr/recognize.py
+      - src/voiceplan/asr/settings.py
+      - src/voiceplan/asr/speech.py
+      - src/voiceplan/asr/spoken.py
+      - src/voiceplan/asr/text.py
+      - src/voiceplan/asr/voiced.py
+      - src/voiceplan/asr/wer.py
+      - src/voiceplan/config.py
+      - src/voiceplan/datasets/__init__.py
+      - src/voiceplan/datasets/example.py
+      - src/voiceplan/datasets/splits.py
+      - src/voiceplan/io.py
+      - src/voiceplan/limits.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/recognise_train.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/world
+      - data/commands
+      - data/operator/operator_train.jsonl
+      - data/alfred/alfred_train.jsonl
+    params:
+      - seed
+      - noise.n_hypotheses
+      - recognised
+      - asr
+    outs:
+      - data/recognised:      # what Whisper heard, small (no worlds): in git, so a fresh clone needs no rerun
+          cache: false
+    metrics:
+      - reports/metrics/recognised.json:
+          cache: false
+
+  # The generalisation training file (issue 37, conf/training_data): inject_noise's training set plus renamed-arena
+  # copies, people's phrasings, a WER ladder and the recognised training commands, under the "please repeat" rule.
+  training_data:
+    cmd: python stages/training_data.py --from-params
+    deps:
+      - stages/training_data.py
+      - src/voiceplan/arenas
+      - src/voiceplan/asr/__init__.py
+      - src/voiceplan/asr/arena_words.py
+      - src/voiceplan/asr/backend.py
+      - src/voiceplan/asr/diverse_beam.py
+      - src/voiceplan/asr/models.py
+      - src/voiceplan/asr/models.yaml
+      - src/voiceplan/asr/noise.py
+      - src/voiceplan/asr/phonetic.py
+      - src/voiceplan/asr/recognize.py
+      - src/voiceplan/asr/speech.py
+      - src/voiceplan/asr/spoken.py
+      - src/voiceplan/asr/text.py
+      - src/voiceplan/asr/voiced.py
+      - src/voiceplan/asr/wer.py
+      - src/voiceplan/augment/__init__.py
+      - src/voiceplan/augment/arenas.py
+      - src/voiceplan/augment/name_pools.yaml
+      - src/voiceplan/augment/phrasings.py
+      - src/voiceplan/augment/phrasings.yaml
+      - src/voiceplan/augment/pools.py
+      - src/voiceplan/augment/repeat_rule.py
+      - src/voiceplan/augment/training_file.py
+      - src/voiceplan/config.py
+      - src/voiceplan/datasets
+      - src/voiceplan/io.py
+      - src/voiceplan/language/__init__.py
+      - src/voiceplan/language/vocabulary.py
+      - src/voiceplan/language/vocabulary.yaml
+      - src/voiceplan/limits.py
+      - src/voiceplan/paths.py
+      - src/voiceplan/pipeline/__init__.py
+      - src/voiceplan/pipeline/training_data.py
+      - src/voiceplan/plans/__init__.py
+      - src/voiceplan/plans/schema.py
+      - src/voiceplan/runner/__init__.py
+      - src/voiceplan/runner/stage.py
+      - src/voiceplan/tracking/__init__.py
+      - src/voiceplan/tracking/mlflow_run.py
+      - src/voiceplan/world
+      - ${training_data.base}
+      - ${training_data.recognised.dir}
+    params:
+      - seed
+      - training_data
+      - noise.model
+      - noise.n_hypotheses
+      - limits.max_word_chars
+      - arenas
+    outs:
+      - ${training_data.out}
+    metrics:
+      - reports/metrics/training_data.json:
+          cache: false
+
   # Recogniser variants (arena bias, diverse beam, sampling) on a sample of the spoken splits, each planned by
   # the rule parser and the LLM (the spoken points' adaptation): reports/tables/asr_study.md.
   asr_study:

@@ -8,6 +8,8 @@ defaults:
   - noise: default
   - asr: base                         # the recogniser: base | tiny
   - asr_study: default               # recogniser variants compared on the spoken sample
+  - recognised: default              # training commands through the real recogniser (stage recognise_train)
+  - training_data: default           # the generalisation training file (stage training_data)
   - model: smollm2
   - adaptation: lora_gcd
   - prompt: paper                    # the paper's Fig. 2 prompt | compact (a shorter map)

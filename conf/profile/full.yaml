@@ -15,6 +15,9 @@ profile:
   sizes:                    # samples that can tell: a 95 % interval of about +-6.5 points at n = 200, +-9 at 100
     spoken_per_split: 200   # espeak-ng -> Whisper, both planners
     asr_study_per_split: 50    # stage asr_study: each recogniser variant, both planners
+    recognised_per_split: 500   # stage recognise_train: training commands per split, several voices
+    renamed_copies: 2         # stage training_data: renamed-arena copies per training command
+    ladder_per_level: 500       # stage training_data: copies per WER level 0.2-0.7
     llm_point: 100          # every LLM point of the WER sweep (Fig. 4) and of the ablation (Fig. 5), per split
     llm_operator: null      # every operator command (317 / 324)
     llm_eval:               # the clean points (Fig. 3): all of gpsr2024 and of ALFRED's validation splits

@@ -16,6 +16,9 @@ profile:
     operator_gpsr2024_unseen: 324
     spoken_per_split: 200
     asr_study_per_split: 200
+    recognised_per_split: 500
+    renamed_copies: 2
+    ladder_per_level: 500
     llm_point: null            # commands per LLM point of the evaluate_* matrices (null: all)
     llm_operator: null         # commands per operator split for the LLM (evaluate_llm_operator; null: all)
     llm_eval: null          # every example of every split

@@ -20,6 +20,9 @@ profile:
     operator_gpsr2024_unseen: 324
     spoken_per_split: 10
     asr_study_per_split: 5
+    recognised_per_split: 10
+    renamed_copies: 1
+    ladder_per_level: 20
     llm_point: 8            # commands per LLM point of the evaluate_* matrices (null: all)
     llm_operator: 24         # commands per operator split for the LLM (evaluate_llm_operator; null: all)
     llm_eval:               # the LLM's clean points (evaluate_llm_clean): sample per split (null or absent: all), sized for the 60-minute make repro:

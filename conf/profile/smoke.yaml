@@ -19,6 +19,9 @@ profile:
     operator_gpsr2024_unseen: 18
     spoken_per_split: 2
     asr_study_per_split: 2
+    recognised_per_split: 2
+    renamed_copies: 1
+    ladder_per_level: 4
     llm_point: 2            # commands per LLM point of the evaluate_* matrices (null: all)
     llm_operator: 3         # commands per operator split for the LLM (evaluate_llm_operator; null: all)
     llm_eval:               # the LLM's clean points (evaluate_llm_clean): sample per split (null or absent: all)

@@ -5,6 +5,8 @@ lora_r: 16
 lora_alpha: 16
 lora_dropout: 0.0              # 0.05 costs 25-30 % of a step on this CPU
 target_modules: all-linear
+lora_layers: null              # LoRA on the top N decoder layers only (null: all); the backward pass stops below them
+init_adapter: null             # warm start from this adapter (e.g. models/smollm2-135m-lora); null: from zero
 learning_rate: 2.0e-4
 lr_scheduler: linear           # transformers' lr_scheduler_type (constant_with_warmup for wall-clock budgets)
 warmup_steps: 0

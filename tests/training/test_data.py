@@ -98,3 +98,16 @@ def test_the_full_profiles_dev_slice_holds_every_training_split_and_catastrophic
     assert data.summary["dev_commands"] >= 100
     assert set(data.summary["dev_by_split"]) == set(splits)
     assert data.summary["dev_catastrophic"] > 0
+
+
+def test_a_file_with_copies_draws_commands_and_holds_out_all_their_copies(noisy_train):
+    """The training file of stage training_data holds several copies of a command (`#arena1`, `#phrased`,
+    `#spoken`, `#wer0.3`): the dev slice draws among commands, as with one copy each, and takes every copy."""
+    plain = [e for e in noisy_train if "#" not in e.id]
+    copies = [e.model_copy(update={"id": f"{e.id}{suffix}"}) for e in plain for suffix in ("#arena1", "#arena2#phrased")]
+    one = split_training_data(plain, dev_per_split=2, seed=0)
+    many = split_training_data([*plain, *copies], dev_per_split=2, seed=0)
+    assert many.dev_ids == one.dev_ids and all("#" not in i for i in many.dev_ids)
+    assert {base_id(e.id) for e in many.dev} == set(many.dev_ids)
+    assert len(many.dev) == 3 * len(one.dev)
+    assert not {base_id(e.id) for e in many.train} & set(many.dev_ids)

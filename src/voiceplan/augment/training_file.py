@@ -91,30 +91,49 @@ def _redraw_hypotheses(pairs: Sequence[tuple[Example, Example]], model: NoiseMod
     return [out[renamed.id] for _, renamed in pairs]
 
 
-def _unseen_field(example: Example, renamer: ArenaRenamer) -> str | None:
-    """The first field of `example` that holds a name only the unseen arena has, if any."""
+def unseen_field(example: Example, renamer: ArenaRenamer, fields: Sequence[str] = CHECKED_FIELDS) -> str | None:
+    """The first of `fields` of `example` that holds a name only the unseen arena has, if any."""
     record = example.to_record()
-    for name in CHECKED_FIELDS:
+    for name in fields:
         if name in record and renamer.pools.unseen.find(str(record[name])):
             return name
     return None
 
 
+def arena_keys(examples: Sequence[Example], group_size: int, seed: int) -> list[str]:
+    """Which drawn arena each example's copies share: its own (`group_size` 1: the example's id), or that of
+    a seeded group of `group_size` examples, so a micro-batch that shares its prompt prefix (one arena's map,
+    voiceplan.training.batching) can be drawn from renamed copies too."""
+    if group_size < 1:
+        raise ValueError(f"group_size must be >= 1, got {group_size}")
+    if group_size == 1:
+        return [e.id for e in examples]
+    order = list(range(len(examples)))
+    random.Random(f"{seed}/arena-groups").shuffle(order)
+    keys = [""] * len(examples)
+    for rank, index in enumerate(order):
+        keys[index] = f"group{rank // group_size}"
+    return keys
+
+
 def renamed_copies(examples: Sequence[Example], renamer: ArenaRenamer, copies: int, seed: int,
-                   noise: NoiseModel, progress: bool = True) -> tuple[list[Example], AugmentReport]:
+                   noise: NoiseModel, progress: bool = True,
+                   group_size: int = 1) -> tuple[list[Example], AugmentReport]:
     """`copies` renamed copies of every example `renamer` can rename, in input order, and what happened.
 
-    Copy k of example e is drawn with `random.Random(f"{seed}/arenas/{e.id}/{k}")`, so a copy does not
-    depend on the other examples. An example that cannot be renamed is skipped and counted by its reason
+    Copy k of example e is drawn with `random.Random(f"{seed}/arenas/{key}/{k}")`, `key` from `arena_keys`
+    (e's id by default, so a copy does not depend on the other examples; with `group_size` > 1 the examples
+    of a group get the same arena). An example that cannot be renamed is skipped and counted by its reason
     (the reasons do not depend on the draw, so its other copies are not tried)."""
     if copies < 1:
         raise ValueError(f"copies must be >= 1, got {copies}")
     report = AugmentReport(examples=len(examples), copies=copies, seed=seed)
     pairs: list[tuple[Example, Example]] = []
-    for example in tqdm(examples, desc="renaming arenas", unit="ex", disable=not progress):
+    keys = arena_keys(examples, group_size, seed)
+    for example, key in tqdm(list(zip(examples, keys)), desc="renaming arenas", unit="ex", disable=not progress):
         source = clean_source(example)
         try:
-            renamed = [renamer.rename(source, random.Random(f"{seed}/arenas/{example.id}/{k}"))
+            renamed = [renamer.rename(source, random.Random(f"{seed}/arenas/{key}/{k}"))
                        .model_copy(update={"id": copy_id(source.id, k)}) for k in range(1, copies + 1)]
         except Unrenamable as exc:
             report.skipped[exc.reason] += 1
@@ -124,7 +143,7 @@ def renamed_copies(examples: Sequence[Example], renamer: ArenaRenamer, copies: i
         report.by_source[example.split] += 1
     out = []
     for example in _redraw_hypotheses(pairs, noise, seed):
-        where = _unseen_field(example, renamer)
+        where = unseen_field(example, renamer)
         if where is not None:
             report.dropped_copies[f"a name of the unseen arena in {where}"] += 1
             continue

@@ -29,12 +29,14 @@ def is_catastrophic(example: Example) -> bool:
 def choose_dev_ids(examples: Sequence[Example], per_split: int, seed: int) -> list[str]:
     """`per_split` command ids from each training split, drawn with `seed` (sorted, so the choice is stable).
 
-    Only commands with a non-catastrophic copy are candidates; their catastrophic copies come along.
+    Only commands with a non-catastrophic copy are candidates; their catastrophic copies come along. Candidates
+    are commands (`base_id`), so a training file with several copies of a command (renamed arenas, phrasings,
+    recognised speech: stage training_data) draws among its commands, and all of a command's copies go together.
     """
     by_split: dict[str, list[str]] = defaultdict(list)
     for example in examples:
         if not is_catastrophic(example):
-            by_split[example.split].append(example.id)
+            by_split[example.split].append(base_id(example.id))
     rng = random.Random(seed)
     chosen: list[str] = []
     for split in sorted(by_split):

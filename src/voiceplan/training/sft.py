@@ -52,6 +52,8 @@ class TrainSpec:
     budget_minutes: float | None = None
     save_total_limit: int = 2
     share_prefix: bool = True      # micro-batches from one prompt-prefix group, the prefix run once (batching.py)
+    init_adapter: str | None = None  # warm start: train on from this adapter's weights (its r, alpha, modules)
+    lora_layers: int | None = None   # LoRA on the top N decoder layers only (null: all); backward stops below them
     extra: dict[str, Any] = field(default_factory=dict)
 
     @classmethod
@@ -78,11 +80,57 @@ class TrainOutcome:
     trainable_params: int
 
 
-def lora_config(spec: TrainSpec) -> "LoraConfig":
+def top_layers(n_layers: int, lora_layers: int | None) -> list[int] | None:
+    """The decoder layers LoRA trains: the top `lora_layers` of `n_layers` (None: every layer).
+
+    Why the top: the base model is frozen, so with no adapter below layer k autograd has nothing to send a
+    gradient to there, and the backward pass stops at layer k by itself (no input gradients are asked for on
+    CPU: activation checkpointing is off there, `use_gradient_checkpointing`)."""
+    if lora_layers is None:
+        return None
+    if not 1 <= int(lora_layers) <= n_layers:
+        raise ValueError(f"train.lora_layers must be between 1 and the model's {n_layers} layers, got {lora_layers}")
+    return list(range(n_layers - int(lora_layers), n_layers))
+
+
+def linear_module_names(model: Any) -> list[str]:
+    """The names of `model`'s linear projections below the LM head (what peft's `all-linear` means), spelled
+    out: peft takes `layers_to_transform` only with a list of module names."""
+    import torch
+
+    return sorted({name.rsplit(".", 1)[-1] for name, module in model.named_modules()
+                   if isinstance(module, torch.nn.Linear) and ".layers." in name})
+
+
+def lora_config(spec: TrainSpec, model: Any = None) -> "LoraConfig":
     from peft import LoraConfig
 
+    if spec.lora_layers is None or model is None:
+        return LoraConfig(r=spec.lora_r, lora_alpha=spec.lora_alpha, lora_dropout=spec.lora_dropout,
+                          target_modules=spec.target_modules, bias="none", task_type="CAUSAL_LM")
+    modules = linear_module_names(model) if spec.target_modules == "all-linear" else spec.target_modules
     return LoraConfig(r=spec.lora_r, lora_alpha=spec.lora_alpha, lora_dropout=spec.lora_dropout,
-                      target_modules=spec.target_modules, bias="none", task_type="CAUSAL_LM")
+                      target_modules=modules, bias="none", task_type="CAUSAL_LM",
+                      layers_to_transform=top_layers(int(model.config.num_hidden_layers), spec.lora_layers))
+
+
+def warm_start(model: Any, adapter: str | Path, spec: TrainSpec) -> Any:
+    """`model` with the LoRA adapter at `adapter` loaded trainable: a retrain that starts from a trained
+    planner instead of from zero (docs/training.md, the warm-start probe). The adapter's own r, alpha and
+    modules apply; `lora_layers` cannot narrow an adapter that has every layer. Errors name the adapter."""
+    import torch
+    from peft import PeftModel
+
+    path = Path(adapter)
+    if not (path / "adapter_config.json").is_file():
+        raise FileNotFoundError(f"train.init_adapter: no adapter at {path} (adapter_config.json missing)")
+    if spec.lora_layers is not None:
+        raise ValueError("train.init_adapter and train.lora_layers: a warm start keeps the adapter's layers; set one")
+    peft_model = PeftModel.from_pretrained(model, str(path), is_trainable=True)
+    for param in peft_model.parameters():   # the shipped adapter is bf16; its weights train in fp32
+        if param.requires_grad and param.dtype != torch.float32:
+            param.data = param.data.float()
+    return peft_model
 
 
 def use_gradient_checkpointing(spec: TrainSpec, cuda: bool) -> bool:
@@ -195,15 +243,19 @@ def train_adapter(loaded: Any, records: Sequence[Mapping[str, str]], spec: Train
         for entry in state.curve:
             log_metrics({k: float(v) for k, v in entry.items() if k.startswith("dev_")}, entry["step"])
     groups = [r.get("group", "") for r in records] if spec.share_prefix else None
+    if spec.init_adapter:   # warm start (on a resume the checkpoint's weights then replace the loaded ones)
+        model, peft_config = warm_start(loaded.model, spec.init_adapter, spec), None
+    else:
+        model, peft_config = loaded.model, lora_config(spec, loaded.model)
     trainer = completion_loss_trainer()(
-        model=loaded.model,
+        model=model,
         autocast_dtype=compute_dtype if bf16 else None,
         prefix_groups=groups,
         batch_seed=seed,
         args=sft_config(spec, work_dir=work_dir, bf16=bf16, cuda=cuda, four_bit=four_bit, seed=seed),
         train_dataset=Dataset.from_list([{"prompt": r["prompt"], "completion": r["completion"]} for r in records]),
         processing_class=loaded.tokenizer,
-        peft_config=lora_config(spec),
+        peft_config=peft_config,
         callbacks=[callback, ReleaseMemoryCallback()],
     )
     trainable = sum(p.numel() for p in trainer.model.parameters() if p.requires_grad)
