@@ -113,11 +113,14 @@ def to_records(examples: Sequence[Example], tokenizer: Any, prompt_cfg: Mapping[
     """trl's prompt/completion records: the chat-templated prompt (what inference renders, to the token) and
     the plan JSON with the template's end of turn; the loss is taken on the completion only. `group` is the
     prompt-prefix group (prefix_group); `shots`, one list per example, go into the prompts (retrieved_shots)."""
-    from voiceplan.llm.prompt import render_completion, render_prompt
+    from voiceplan.llm.prompt import end_of_turn, plan_text, render_prompt
 
+    # render_completion's text, with the end of turn rendered once: it is two chat-template renders, which
+    # were two thirds of building the 40,000 records of stage training_data's file (py-spy, 2026-12-25)
+    end = end_of_turn(tokenizer)
     return [{"prompt": render_prompt(tokenizer, hypotheses_for(e), e.map, prompt_cfg,
                                      shots=shots[i] if shots is not None else None),
-             "completion": render_completion(e.plan, tokenizer), "group": prefix_group(e)}
+             "completion": plan_text(e.plan) + end, "group": prefix_group(e)}
             for i, e in enumerate(examples)]
 
 

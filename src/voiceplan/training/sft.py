@@ -182,8 +182,10 @@ def sft_config(spec: TrainSpec, *, work_dir: Path, bf16: bool, cuda: bool, four_
 def drop_long(records: Sequence[Mapping[str, str]], tokenizer: Any, max_length: int) -> tuple[list[dict[str, str]], int]:
     """Records whose prompt + completion fit `max_length` tokens, and how many did not (truncation would cut
     the plan off, which is worse than leaving the example out)."""
-    kept = [dict(r) for r in records
-            if len(tokenizer(r["prompt"] + r["completion"], add_special_tokens=False)["input_ids"]) <= max_length]
+    texts = [r["prompt"] + r["completion"] for r in records]
+    lengths = [len(ids) for start in range(0, len(texts), 1024)     # one batched call a chunk: the fast
+               for ids in tokenizer(texts[start:start + 1024], add_special_tokens=False)["input_ids"]]  # tokenizer's own threads
+    kept = [dict(r) for r, n in zip(records, lengths) if n <= max_length]
     return kept, len(records) - len(kept)
 
 
