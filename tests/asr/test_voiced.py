@@ -5,20 +5,13 @@ from collections import Counter
 
 import pytest
 
-from speech_marks import needs_espeak, needs_tiny
+from speech_marks import needs_espeak, needs_tiny, spoken_example
 from voiceplan.asr.voiced import heard_copies, transcribe_voiced, voice_plan
-from voiceplan.datasets.example import Example
-from voiceplan.plans.schema import Plan
-from voiceplan.world.state import WorldState
 
 COMMANDS = ["go to the kitchen", "bring me a coke from the kitchen counter", "find Robin in the bedroom"]
 
 
-def _example(i: int, command: str) -> Example:
-    world = WorldState(arena="gpsr2018", rooms=["kitchen"], locations=[], robot_location="entrance",
-                       operator_location="entrance")
-    return Example(id=f"test/{i}", source="gpsr", split="test", task_type="t", command=command, frame={},
-                   plan=Plan(), goals=[], world=world, map={})
+_example = spoken_example
 
 
 def test_every_voice_and_rate_speaks_an_equal_share():

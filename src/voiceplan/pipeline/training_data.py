@@ -101,13 +101,12 @@ def run(cfg: DictConfig) -> dict[str, Any]:
                                          group_size=int(spec.renamed.group_size))
         phrased, transformations = phrased_copies(renamed, float(spec.phrased.share), seed)
         # a re-said copy hears its new words: hypotheses drawn again at the renamed copies' WER
-        heard = {e.id: e for e in noise.noisy_copy([e for e in phrased if e.hypotheses is None],
-                                                   float(spec.renamed.wer), seed)}
-        renamed = [heard.get(e.id, e) for e in phrased]
+        redrawn = {e.id: e for e in noise.noisy_copy([e for e in phrased if e.hypotheses is None],
+                                                     float(spec.renamed.wer), seed)}
+        renamed = [redrawn.get(e.id, e) for e in phrased]
         ladder: list[Example] = []
-        pool = renamed
         for level in spec.ladder.levels:
-            chosen = _sample(pool, int(spec.ladder.per_level), f"{seed}/ladder/{float(level):.1f}")
+            chosen = _sample(renamed, int(spec.ladder.per_level), f"{seed}/ladder/{float(level):.1f}")
             copies = noise.noisy_copy([e.model_copy(update={"id": f"{e.id}#wer{float(level):.1f}"}) for e in chosen],
                                       float(level), seed)
             ladder += _with_rule(copies, f"ladder {float(level):.1f}", counts)
@@ -116,7 +115,7 @@ def run(cfg: DictConfig) -> dict[str, Any]:
             path = Path(spec.recognised.dir) / f"{split}.jsonl"
             if not path.exists():
                 raise StageError(f"{path} is missing: run `dvc repro -s recognise_train` first")
-            heard = heard_copies(list(read_jsonl(path)), load_examples(dataset_path(cfg, str(split))))
+            heard = heard_copies(read_jsonl(path), load_examples(dataset_path(cfg, str(split))))
             recognised += _with_rule(heard, f"recognised {split}", counts)
         # what this stage wrote may not hold a name only the unseen arena has (renamed_copies checked every
         # field of its copies): a re-said command, and hypotheses the noise model or Whisper produced
